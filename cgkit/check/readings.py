@@ -136,8 +136,7 @@ def further_trace(trace: Trace, table: Table) -> Trace:
     record = dataclasses.make_dataclass("Row", names, frozen=True)
     steps = tuple(record(**{n: row.get(k) for n, k in zip(names, keys, strict=True)})
                   for row in table.rows)
-    columns = tuple(dataclasses.replace(c, key=n) for c, n in zip(table.columns, names,
-                                                                   strict=True))
+    columns = tuple(c._replace(key=n) for c, n in zip(table.columns, names, strict=True))
     return dataclasses.replace(trace, title=f"{trace.title}: {table.title}",
                                columns=columns, steps=steps, tables=(), group=None,
                                context=None)

@@ -11,7 +11,6 @@ read exactly as the CLI does.
 
 from __future__ import annotations
 
-import dataclasses
 import re
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -206,7 +205,7 @@ def _with_kinds(params: tuple[Param, ...], kinds: Mapping[str, Kind] | None
     """The parameters, with some kinds replaced (frame-scale bounds for a frame buffer)."""
     if not kinds:
         return params
-    return tuple(dataclasses.replace(p, kind=kinds.get(p.kind.name, p.kind)) for p in params)
+    return tuple(p._replace(kind=kinds.get(p.kind.name, p.kind)) for p in params)
 
 
 def problem_of(alg: registry.Algorithm[...], kw: dict[str, Any], ctx: click.Context,

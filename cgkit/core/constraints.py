@@ -15,15 +15,13 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.core.trace import Trace
 
 
-@dataclass(frozen=True)
-class Constraint:
+class Constraint(NamedTuple):
     """A named condition on a variant: the values a spec may give it, and when it holds.
 
     ``holds(params, trace, value)`` decides it for one variant's parameters

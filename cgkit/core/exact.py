@@ -14,9 +14,8 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import TypeAlias
+from typing import NamedTuple, TypeAlias
 
 Number: TypeAlias = int | Fraction | float
 """A scalar value held in a trace."""
@@ -43,8 +42,7 @@ def _terminating(f: Fraction) -> bool:
     return d == 1
 
 
-@dataclass(frozen=True, slots=True)
-class NumberStyle:
+class NumberStyle(NamedTuple):
     """How a view spells numbers.
 
     ``mode`` is ``"exact"`` (integers; terminating fractions as exact decimals,

@@ -20,11 +20,9 @@ The grammar (docs/grammar.md)
 
 from __future__ import annotations
 
-import dataclasses
 import re
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 from cgkit.core.exact import Number, parse_number
 
@@ -52,8 +50,7 @@ from cgkit.core.parsing import size_inches as size_inches
 from cgkit.core.parsing import spell_image as spell_image
 
 
-@dataclass(frozen=True, slots=True)
-class Kind:
+class Kind(NamedTuple):
     """A parameter kind: a parser, the phrase for what it accepts, and its spellings.
 
     ``many`` kinds are lists (see the module docstring): the command line may
@@ -126,8 +123,8 @@ def as_list(kind: Kind, fixed: bool = True) -> Kind:
     >>> tri.many, tri.parse("0,0 4,0 0,3"), tri.words(((0, 0), (4, 0), (0, 3)))
     (True, ['0,0', '4,0', '0,3'], ['0,0 4,0 0,3'])
     """
-    return dataclasses.replace(kind, many=True, spell=kind.spell or word,
-                               show=kind.show or kind.shown, fixed=fixed)
+    return kind._replace(many=True, spell=kind.spell or word,
+                         show=kind.show or kind.shown, fixed=fixed)
 
 
 def word(value: Any) -> str:

@@ -23,8 +23,7 @@ from __future__ import annotations
 
 import inspect
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import Any, get_type_hints
+from typing import Any, NamedTuple, get_type_hints
 
 from cgkit.core.kinds import Kind
 
@@ -32,8 +31,7 @@ RESERVED = ("convention", "max_steps")
 """Keyword parameters every algorithm may take that are not problem parameters."""
 
 
-@dataclass(frozen=True, slots=True)
-class Arg:
+class Arg(NamedTuple):
     """What an annotation says of a parameter besides its kind.
 
     ``aliases`` are earlier spellings still accepted (``--points`` for
@@ -52,8 +50,7 @@ class Arg:
     parts: bool = False
 
 
-@dataclass(frozen=True, slots=True)
-class Param:
+class Param(NamedTuple):
     """One algorithm parameter: a positional argument or, with ``option``, ``--name``."""
 
     name: str

@@ -20,8 +20,7 @@ from __future__ import annotations
 
 import shlex
 from collections.abc import Mapping
-from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.core.conventions import HB, PROFILES, Convention
 from cgkit.core.params import variadic
@@ -29,8 +28,7 @@ from cgkit.core.registry import Algorithm
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Trace
 
 
-@dataclass(frozen=True)
-class Problem:
+class Problem(NamedTuple):
     """What to trace: an algorithm, its parameters (by name), its convention.
 
     ``params`` may leave out parameters that have defaults; ``pinned`` names
@@ -41,7 +39,7 @@ class Problem:
     algorithm: Algorithm[...]
     params: Mapping[str, Any]
     convention: Convention = HB
-    pinned: frozenset[str] = field(default_factory=frozenset)
+    pinned: frozenset[str] = frozenset()
     max_steps: int = DEFAULT_MAX_STEPS
 
     def arguments(self) -> dict[str, Any]:

@@ -89,5 +89,5 @@ def columns(record: type, **labels: tuple[str, str]) -> tuple[Column, ...]:
         if spec is None:
             continue
         label, latex = labels.get(f.name, (spec.label, spec.latex))
-        out.append(dataclasses.replace(spec, key=f.name, label=label, latex=latex))
+        out.append(spec._replace(key=f.name, label=label, latex=latex))
     return tuple(out)

@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field, fields
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any, NamedTuple, Protocol
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number
@@ -32,8 +32,7 @@ DEFAULT_MAX_STEPS = 10_000
 """Longest trace built unless ``--max-steps`` is raised (exam tables have < 100 rows)."""
 
 
-@dataclass(frozen=True, slots=True)
-class Column:
+class Column(NamedTuple):
     """A table column: the step-record field it shows and its headings.
 
     ``label`` is the heading in the terminal and Markdown (Unicode),
@@ -64,8 +63,7 @@ class Expr:
     bindings: tuple[tuple[str, Number], ...] = ()
 
 
-@dataclass(frozen=True, slots=True)
-class Constant:
+class Constant(NamedTuple):
     """A derived constant: symbol, formula, substituted formula, value and a note on its use.
 
     ``formula`` is empty when the symbol is its own formula (``2Δy``).
@@ -81,8 +79,7 @@ class Constant:
     note: str = ""
 
 
-@dataclass(frozen=True, slots=True)
-class Table:
+class Table(NamedTuple):
     """A secondary table computed by the algorithm (e.g. 8-way symmetric points)."""
 
     key: str

@@ -39,7 +39,7 @@ m_TL, region LT, so the line is cut at the left and the top boundaries.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Annotated, Any
 
 from cgkit.algorithms.clip.constraints import LINE_CLIP, NLN
@@ -156,7 +156,7 @@ def _constants(f: Frame, turned: bool) -> tuple[Constant, ...]:
     """Δx, Δy, m and the corner slopes, canonical frame, where defined (a note says so
     when a symmetry was applied)."""
     note = "of P₀′, P₁′ and the window after the symmetry" if turned else ""
-    return tuple(replace(c, note=note) for c in _slopes(f))
+    return tuple(c._replace(note=note) for c in _slopes(f))
 
 
 def _slopes(f: Frame) -> list[Constant]:

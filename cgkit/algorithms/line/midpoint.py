@@ -11,7 +11,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from cgkit.algorithms.line.bresenham import SWITCHES
 from cgkit.algorithms.line.constraints import LINE
@@ -65,8 +65,8 @@ def _foley_names(o: Octant) -> list[Constant]:
     axial = compass(*((0, o.smajor) if o.steep else (o.smajor, 0)))
     diag = compass(*((o.sminor, o.smajor) if o.steep else (o.smajor, o.sminor)))
     names = {"inc_axial": axial, "inc_diagonal": diag}
-    return [replace(c, symbol="Δ" + names[c.key], latex=rf"\Delta_{{{names[c.key]}}}",
-                    formula=c.symbol, note=f"added after a move {names[c.key]}")
+    return [c._replace(symbol="Δ" + names[c.key], latex=rf"\Delta_{{{names[c.key]}}}",
+                       formula=c.symbol, note=f"added after a move {names[c.key]}")
             if c.key in names else c
             for c in delta_constants(o.start, o.end) + decision_constants(o, "d")]
 

@@ -46,7 +46,6 @@ order is c1, a, d, b, c2.
 
 from __future__ import annotations
 
-import dataclasses
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -97,10 +96,10 @@ def parse_segment(text: str) -> Seg:
 
 
 SEGMENT = Kind("segment", "'X,Y X,Y'", "a segment 'X1,Y1 X2,Y2'", parse_segment, many=True)
-SEGMENTS = dataclasses.replace(listing(
+SEGMENTS = listing(
     SEGMENT, "segments", "segments a, b, c, … (1 to 26), one word each 'X1,Y1 X2,Y2' (or "
-    "separated by |), such as '0,2 6,2' '1,4 5,4'", hi=len(NAMES), separator=r"\s*[|\n]\s*"),
-    show=lambda segs: "; ".join(f"{n} = ({p[0]}, {p[1]})–({q[0]}, {q[1]})"
+    "separated by |), such as '0,2 6,2' '1,4 5,4'", hi=len(NAMES), separator=r"\s*[|\n]\s*"
+)._replace(show=lambda segs: "; ".join(f"{n} = ({p[0]}, {p[1]})–({q[0]}, {q[1]})"
                                 for n, (p, q) in zip(NAMES, segs, strict=False)))
 
 Segments = Annotated[tuple[Seg, ...], SEGMENTS, Arg(

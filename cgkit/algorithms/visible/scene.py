@@ -22,7 +22,6 @@ Examples
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Sequence
 from fractions import Fraction
 from typing import Annotated, Any
@@ -54,7 +53,7 @@ def _shown(surfaces: Sequence[Sequence[Sequence[Number]]]) -> str:
                      for i, s in enumerate(surfaces, 1))
 
 
-SURFACES = dataclasses.replace(POLYGONS3, show=_shown)
+SURFACES = POLYGONS3._replace(show=_shown)
 """The surfaces of a scene: 3-D polygons, one word each (or one word with ``|`` between)."""
 
 Surfaces = Annotated[tuple[Polygon3, ...], SURFACES,
