@@ -23,9 +23,8 @@ signed area of V₁V₂V₃; λ₁, λ₂, λ₃ barycentric weights.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize
@@ -110,9 +109,12 @@ def span_value(qa: Any, qb: Any, xa: Number, xb: Number, xp: Number) -> Any:
     return edge_value(qa, qb, xa, xb, xp)
 
 
-@dataclass(frozen=True, slots=True)
-class Crossing:
-    """Where the scan line meets edge V_iV_j (1-based vertex numbers)."""
+class Crossing(NamedTuple):
+    """Where the scan line meets edge V_iV_j (1-based vertex numbers).
+
+    A named tuple, not a dataclass: it is a plain record of the span's ends, and a
+    dataclass costs every cold start of ``shade`` its class creation.
+    """
 
     i: int
     j: int
@@ -134,8 +136,11 @@ def crossings(tri: Sequence[Point], ys: Number) -> tuple[Crossing, Crossing] | N
             found.append(Crossing(i, j, edge_value(xi, xj, yi, yj, ys)))
     if not found:
         return None
-    left = min(found, key=lambda c: c.x)  # min/max keep the first of equals
-    right = max(found, key=lambda c: c.x)
-    if left is right and len(found) > 1:  # the scan line only touches a vertex
-        right = next(c for c in found if c is not left)
-    return left, right
+    # By position in ``found`` (equal crossings are equal tuples); min/max keep the first
+    # of equals.
+    order = range(len(found))
+    left = min(order, key=lambda n: found[n].x)
+    right = max(order, key=lambda n: found[n].x)
+    if left == right and len(found) > 1:  # the scan line only touches a vertex
+        right = next(n for n in order if n != left)
+    return found[left], found[right]

@@ -29,7 +29,6 @@ from fractions import Fraction
 
 from cgkit.core.exact import Number, normalize, parse_number
 from cgkit.core.kinds import Kind, one_of, parse_point3
-from cgkit.maths import surds
 
 Vec = tuple[Number, Number, Number]
 
@@ -107,6 +106,10 @@ def surd_text(q: Number) -> str:
     """
     if isinstance(q, float):
         return repr(math.sqrt(q))
+    # Imported here: most users of this module (every 2-D and 3-D point kind) never write a
+    # surd, and importing cgkit.maths.surds costs a cold start its Surd class.
+    from cgkit.maths import surds
+
     return surds.text(surds.sqrt(q))
 
 

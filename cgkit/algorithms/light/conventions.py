@@ -15,7 +15,7 @@ Model(specular='blinn', normalize='yes', clamp='no')
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from cgkit.core.conventions import Convention, Switch
 
@@ -41,8 +41,7 @@ CLAMP = Switch("clamp", 24, "negative dot products in the illumination model", (
 SWITCHES = (SPECULAR, NORMALIZE, CLAMP)
 
 
-@dataclass(frozen=True, slots=True)
-class Model:
+class Model(NamedTuple):
     """The reflection-model choices a convention makes (see the switches above)."""
 
     specular: str = "phong"

@@ -21,59 +21,30 @@ Fraction(23, 25)
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import Annotated
 
 from cgkit.algorithms.light.conventions import SWITCHES, Model, model
+from cgkit.algorithms.light.lights import LIGHTS, Light, vec_text
 from cgkit.algorithms.light.model import (
     ATTENUATION,
-    LIGHTS,
-    Light,
     Lighting,
-    LightStep,
     Material,
+    columns,
     illuminate,
     light_step,
+    model_note,
 )
 from cgkit.algorithms.light.worksheet import WORKSHEET_COLUMNS
 from cgkit.core.conventions import HB, Convention
-from cgkit.core.exact import Number, NumberStyle
+from cgkit.core.exact import Number
 from cgkit.core.kinds import Positive, Real
 from cgkit.core.params import Arg
-from cgkit.core.records import columns as record_columns
 from cgkit.core.registry import algorithm
-from cgkit.core.trace import Column, Constant, Expr, Table, Trace
+from cgkit.core.trace import Constant, Expr, Table, Trace
 from cgkit.maths import vectors as v
 
 __all__ = ["WORKSHEET_COLUMNS", "Light", "Material", "Model", "columns", "illuminate",
            "model_note", "phong_lighting", "vec_text"]
-
-_STYLE = NumberStyle()
-
-_BLINN = {"spec_vec": ("H", "H"), "spec_dot": ("N·H", r"N \cdot H"),
-          "power": ("(N·H)^n_s", r"(N \cdot H)^{n_s}"),
-          "specular": ("k_s(N·H)^n_s", r"k_s (N \cdot H)^{n_s}")}
-"""The blinn table's headings: H and N·H where phong has R and R·V."""
-
-
-def columns(m: Model, attenuated: bool) -> tuple[Column, ...]:
-    """The per-light table's columns (R, R·V for phong; H, N·H for blinn; d only with
-    attenuation)."""
-    labels = {} if m.specular == "phong" else _BLINN
-    return tuple(c for c in record_columns(LightStep, **labels) if attenuated or c.key != "d")
-
-
-def model_note(m: Model) -> str:
-    """The recorded model choices, as a trace note."""
-    return (f"Model: specular = {m.specular} "
-            f"({'(R·V)^n_s, R = 2(N·L)N − L' if m.specular == 'phong' else '(N·H)^n_s'}), "
-            f"normalize = {m.normalize}, clamp = {m.clamp}.")
-
-
-def vec_text(a: Sequence[Number]) -> str:
-    """``(0, 0.6, 0.8)`` for titles."""
-    return "(" + ", ".join(_STYLE.format(x) for x in a) + ")"
-
 
 def _constants(lit: Lighting, ka: Number, ia: Number) -> tuple[Constant, ...]:
     """I_amb = k_a·I_a and the total I = I_amb + Σ I_l, substituted."""

@@ -40,64 +40,31 @@ attenuation; l (column ``k``) the light's number.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, NamedTuple
 
 from cgkit.algorithms.light.conventions import Model
+from cgkit.algorithms.light.lights import LIGHT, LIGHTS, MAX_LIGHTS, Light, parse_light
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, normalize, parse_number
-from cgkit.core.kinds import Kind, listing, parse_point3
+from cgkit.core.exact import Number, normalize
 from cgkit.core.records import column
+from cgkit.core.records import columns as record_columns
 from cgkit.core.steps import Work, unfold
+from cgkit.core.trace import Column
 from cgkit.maths import vectors as v
 
-MAX_LIGHTS = 8
+__all__ = ["ATTENUATION", "HB_MODEL", "LIGHT", "LIGHTS", "MAX_LIGHTS", "Light", "LightStep",
+           "Lighting", "Material", "Scene", "check_material", "columns", "illuminate",
+           "light_step", "model_note", "parse_light", "scene", "unit"]
+
 HB_MODEL = Model()
 """Hearn & Baker's choices: phong, normalised, clamped."""
 
-
-class Light(NamedTuple):
-    """A point light: its position and intensity I_l (a flat tuple, spelled ``X,Y,Z,I``)."""
-
-    x: Number
-    y: Number
-    z: Number
-    intensity: Number = 1
-
-    @property
-    def position(self) -> v.Vec:
-        """(x, y, z)."""
-        return self.x, self.y, self.z
-
-
-def parse_light(text: str) -> Light:
-    """``X,Y,Z`` (intensity 1) or ``X,Y,Z,I``.
-
-    Examples
-    --------
-    >>> parse_light("1,2,2,0.8")
-    Light(x=1, y=2, z=2, intensity=Fraction(4, 5))
-    """
-    parts = text.strip().strip("()").split(",")
-    if len(parts) not in (3, 4):
-        raise ValueError(text)
-    x, y, z = parse_point3(",".join(parts[:3]))
-    i = parse_number(parts[3]) if len(parts) == 4 else 1
-    if i < 0:
-        raise ValueError(text)
-    return Light(x, y, z, i)
-
-
-LIGHT = Kind("light", "X,Y,Z[,I]", "a light X,Y,Z or X,Y,Z,I (intensity I >= 0), e.g. 1,2,2,0.8",
-             parse_light)
-LIGHTS = listing(LIGHT, "lights", f"1 to {MAX_LIGHTS} lights X,Y,Z or X,Y,Z,I (intensity "
-                 "I >= 0), e.g. 3,0,4 0,0,2,0.5", 1, MAX_LIGHTS)
 ATTENUATION = v.numbers(3, "coefficients a0,a1,a2 >= 0, not all 0, e.g. 1,0,0")
 
 
-@dataclass(frozen=True, slots=True)
-class Material:
+class Material(NamedTuple):
     """Reflection coefficients, specular exponent and ambient intensity."""
 
     ka: Number
@@ -141,8 +108,27 @@ class LightStep:
                                   meaning="what the light adds to the intensity")
 
 
-@dataclass(frozen=True, slots=True)
-class Scene:
+_BLINN = {"spec_vec": ("H", "H"), "spec_dot": ("N·H", r"N \cdot H"),
+          "power": ("(N·H)^n_s", r"(N \cdot H)^{n_s}"),
+          "specular": ("k_s(N·H)^n_s", r"k_s (N \cdot H)^{n_s}")}
+"""The blinn table's headings: H and N·H where phong has R and R·V."""
+
+
+def columns(m: Model, attenuated: bool) -> tuple[Column, ...]:
+    """The per-light table's columns (R, R·V for phong; H, N·H for blinn; d only with
+    attenuation)."""
+    labels = {} if m.specular == "phong" else _BLINN
+    return tuple(c for c in record_columns(LightStep, **labels) if attenuated or c.key != "d")
+
+
+def model_note(m: Model) -> str:
+    """The recorded model choices, as a trace note."""
+    return (f"Model: specular = {m.specular} "
+            f"({'(R·V)^n_s, R = 2(N·L)N − L' if m.specular == 'phong' else '(N·H)^n_s'}), "
+            f"normalize = {m.normalize}, clamp = {m.clamp}.")
+
+
+class Scene(NamedTuple):
     """The step's context: the surface point and its N and V (unit if normalised), the
     lights, the material, the model and the attenuation coefficients."""
 
@@ -273,25 +259,27 @@ def scene(normal: v.Vec, point: v.Vec, eye: v.Vec, lights: Sequence[Light],
     return s
 
 
-@dataclass
-class Lighting:
-    """The evaluated model: per-light rows, the worksheet lines and the total."""
+class Lighting(NamedTuple):
+    """The evaluated model: per-light rows, the worksheet lines and the total.
+
+    Built once, by :func:`illuminate`, with its worksheet and notes written.
+    """
 
     N: v.Vec
     V: v.Vec
-    steps: list[LightStep] = field(default_factory=list)
-    worksheet: list[dict[str, Any]] = field(default_factory=list)
-    ambient: Number = 0
-    total: Number = 0
-    notes: list[str] = field(default_factory=list)
-    scene: Scene | None = None
+    steps: list[LightStep]
+    worksheet: list[dict[str, Any]]
+    ambient: Number
+    total: Number
+    notes: list[str]
+    scene: Scene
 
     @property
     def exact(self) -> bool:
         """No float anywhere on the worksheet (every length was rational)."""
-        return all(v.is_exact(line["value"] if line["vector"] is None else line["vector"])
-                   for line in self.worksheet if line["value"] is not None
-                   or line["vector"] is not None)
+        from cgkit.algorithms.light.worksheet import exact
+
+        return exact(self.worksheet)
 
 
 def illuminate(normal: v.Vec, point: v.Vec, eye: v.Vec, lights: Sequence[Light],
@@ -313,6 +301,5 @@ def illuminate(normal: v.Vec, point: v.Vec, eye: v.Vec, lights: Sequence[Light],
     m = material
     ambient = _n(m.ka * m.ia)
     total = _n(ambient + sum((r.contribution for r in steps), start=Fraction(0)))
-    out = Lighting(s.N, s.V, list(steps), ambient=ambient, total=total, scene=s)
-    write(out, s, eye)
-    return out
+    worksheet, notes = write(s, eye, steps, total)
+    return Lighting(s.N, s.V, list(steps), worksheet, ambient, total, notes, s)

@@ -23,7 +23,7 @@ from cgkit.core.trace import Column, Expr
 from cgkit.maths import vectors as v
 
 if TYPE_CHECKING:
-    from cgkit.algorithms.light.model import Lighting, LightStep, Scene
+    from cgkit.algorithms.light.model import LightStep, Scene
 
 WORKSHEET_COLUMNS = (
     Column("light", "light", r"\text{light}"),
@@ -145,9 +145,18 @@ def _notes(s: Scene, r: LightStep) -> list[str]:
     return []
 
 
-def write(out: Lighting, s: Scene, eye: v.Vec) -> None:
-    """Fill in ``out``'s worksheet and notes from its rows."""
-    sheet = _Sheet(out.worksheet)
+def exact(lines: Sequence[dict[str, Any]]) -> bool:
+    """No float anywhere on the worksheet ``lines`` (every length was rational)."""
+    return all(v.is_exact(line["value"] if line["vector"] is None else line["vector"])
+               for line in lines if line["value"] is not None or line["vector"] is not None)
+
+
+def write(s: Scene, eye: v.Vec, steps: Sequence[LightStep],
+          total: Number) -> tuple[list[dict[str, Any]], list[str]]:
+    """The worksheet lines and the notes of the rows ``steps`` (whose intensity is ``total``)."""
+    lines: list[dict[str, Any]] = []
+    notes: list[str] = []
+    sheet = _Sheet(lines)
     if s.model.normalize == "yes":
         sheet.unit(None, "N", v.vec(*s.normal), s.N)
     view = v.sub(eye, s.point)
@@ -156,11 +165,12 @@ def write(out: Lighting, s: Scene, eye: v.Vec) -> None:
     sheet.line(None, "V", "E − P", Expr(f"{t} − {tp}", (*b, *bp)), view)
     if s.model.normalize == "yes":
         sheet.unit(None, "V", view, s.V)
-    for r in out.steps:
+    for r in steps:
         _light(sheet, s, r, tp, bp)
-        out.notes += _notes(s, r)
-    if out.total > 1:
-        out.notes.append("I > 1: the display clips the intensity to 1.")
-    if not out.exact:
-        out.notes.append("A length is irrational (the surd is shown beside its decimal): the "
-                         "values after it are floats.")
+        notes += _notes(s, r)
+    if total > 1:
+        notes.append("I > 1: the display clips the intensity to 1.")
+    if not exact(lines):
+        notes.append("A length is irrational (the surd is shown beside its decimal): the "
+                     "values after it are floats.")
+    return lines, notes

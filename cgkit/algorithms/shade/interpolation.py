@@ -52,11 +52,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from fractions import Fraction
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-from cgkit.algorithms.light import illumination as il
 from cgkit.algorithms.light.conventions import SWITCHES, Model, model
-from cgkit.algorithms.light.model import LIGHTS, Lighting
+from cgkit.algorithms.light.lights import LIGHTS, Light
 from cgkit.algorithms.shade.lit import NORMALS, Lit, refuse_lighting, vertex_lighting
 from cgkit.algorithms.shade.normals import Normals3, NormalStep, phong_step
 from cgkit.algorithms.shade.slips import FLAT, GOURAUD, PHONG
@@ -94,6 +93,9 @@ from cgkit.core.trace import (
 from cgkit.maths import triangles as tr
 from cgkit.maths import vectors as v
 
+if TYPE_CHECKING:
+    from cgkit.algorithms.light.model import Lighting
+
 _STYLE = NumberStyle()
 # A list (docs/grammar.md): ``0.2,0.6,1`` or ``0.2 0.6 1``, as the A-buffer's intensities.
 INTENSITIES = as_list(v.numbers(3, "three vertex intensities I1,I2,I3 >= 0, e.g. 0.2,0.6,1"))
@@ -105,7 +107,7 @@ Triangle = Annotated[tuple[tr.Point, ...], tr.TRIANGLE,
 Intensities = Annotated[tuple[Number, ...] | None, INTENSITIES]
 Vector = Annotated[v.Vec | None, v.VEC3]
 Normals = Annotated[tuple[v.Vec, ...] | None, NORMALS]
-Lights = Annotated[tuple[il.Light, ...] | None, LIGHTS]
+Lights = Annotated[tuple[Light, ...] | None, LIGHTS]
 MaybeReal = Annotated[Number | None, NUMBER]
 
 
@@ -269,7 +271,7 @@ def gouraud(point: Point, triangle: Triangle, *,
     diffuse only: I_i = k_d N̂_i·L̂ = (2/3, 11/15, 14/15):
 
     >>> t = gouraud((4, 5), ((0, 0), (10, 0), (5, 10)), normals=((0, 0, 1), (3, 0, 4),
-    ...             (0, 4, 3)), eye=(0, 0, 1), light=[il.Light(1, 2, 2)], ka=0, kd=1, ks=0, ns=1)
+    ...             (0, 4, 3)), eye=(0, 0, 1), light=[Light(1, 2, 2)], ka=0, kd=1, ks=0, ns=1)
     >>> t.result["vertex_intensities"], t.constant("Ip")
     ((Fraction(2, 3), Fraction(11, 15), Fraction(14, 15)), Fraction(81, 100))
     """
@@ -286,6 +288,9 @@ def gouraud(point: Point, triangle: Triangle, *,
 
 def _phong_trace(s: Normals3, steps: tuple[NormalStep, ...], lit: Lighting,
                  params: dict[str, Any], notes: list[str], m: Model) -> Trace:
+    from cgkit.algorithms.light.model import columns as light_columns
+    from cgkit.algorithms.light.worksheet import WORKSHEET_COLUMNS
+
     xp, ys = s.point
     return Trace.of(
         f"Phong shading of {tri_text(s.triangle)} at ({_STYLE.format(xp)}, "
@@ -303,8 +308,8 @@ def _phong_trace(s: Normals3, steps: tuple[NormalStep, ...], lit: Lighting,
                            "step": r.k, "until": r.k, "name": "where this row's normal is"}
                           for r in steps]},
         tables=(Table("lights", f"Lighting at p with N = N_p (model: {m.specular})",
-                      il.columns(m, False), tuple(step_fields(r) for r in lit.steps)),
-                Table("worksheet", "Worksheet of the lighting at p", il.WORKSHEET_COLUMNS,
+                      light_columns(m, False), tuple(step_fields(r) for r in lit.steps)),
+                Table("worksheet", "Worksheet of the lighting at p", WORKSHEET_COLUMNS,
                       tuple(lit.worksheet))),
         notes=tuple(notes), context=s)
 
@@ -335,7 +340,7 @@ def phong_shading(point: Point, triangle: Triangle, *,
 
     >>> t = phong_shading((5, 5), ((0, 0), (10, 0), (5, 10)),
     ...                   normals=((0, 0, 1), (0, 0, 1), (0, Fraction(3, 5), Fraction(4, 5))),
-    ...                   eye=(0, 0, 1), light=[il.Light(0, 0, 1)], ka=0, kd=1, ks=0, ns=1)
+    ...                   eye=(0, 0, 1), light=[Light(0, 0, 1)], ka=0, kd=1, ks=0, ns=1)
     >>> t.steps[2].N
     (0, Fraction(3, 10), Fraction(9, 10))
     >>> round(t.result["intensity"], 6)  # N̂·L = 0.9/√0.9 = √0.9
@@ -349,14 +354,18 @@ def phong_shading(point: Point, triangle: Triangle, *,
     if not any(steps[2].N):
         raise ParamError("--normals", "normals whose interpolation at the point is not zero",
                          normals)
+    # The model is imported here, not with this module: flat and Gouraud shading of given
+    # intensities (declared beside this command) light nothing.
+    from cgkit.algorithms.light import model as lm
+
     m = model(convention)
     assert eye is not None and light is not None
-    lit = il.illuminate(steps[2].N, (0, 0, 0), eye, tuple(il.Light(*lt) for lt in light),
-                        il.Material(ka, kd, ks, ns, ia), m)
+    lit = lm.illuminate(steps[2].N, (0, 0, 0), eye, tuple(Light(*lt) for lt in light),
+                        lm.Material(ka, kd, ks, ns, ia), m)
     notes = ["N_a, N_b: N = N_i (y_s − y_j)/(y_i − y_j) + N_j (y_i − y_s)/(y_i − y_j) per "
              "component; N_p = N_a (x_b − x_p)/(x_b − x_a) + N_b (x_p − x_a)/(x_b − x_a).",
              "Lights and the eye are directions (at infinity): L and V are the same at every "
-             "point, no attenuation.", il.model_note(m), *lit.notes]
+             "point, no attenuation.", lm.model_note(m), *lit.notes]
     if any(v.dot(n, n) != 1 for n in normals):
         notes.append("A vertex normal is not a unit vector; it is interpolated as given.")
     params = {"normals": tuple(normals), "eye": eye, "light": tuple(tuple(lt) for lt in light),

@@ -9,7 +9,7 @@ lighting and worksheet in secondary tables.
 Examples
 --------
 >>> from cgkit.algorithms.light.conventions import Model
->>> lit = vertex_lighting(((0, 0, 1), (3, 0, 4), (0, 4, 3)), (0, 0, 1), [il.Light(1, 2, 2)],
+>>> lit = vertex_lighting(((0, 0, 1), (3, 0, 4), (0, 4, 3)), (0, 0, 1), [Light(1, 2, 2)],
 ...                       0, 1, 0, 1, 1, Model())
 >>> lit.values
 (Fraction(2, 3), Fraction(11, 15), Fraction(14, 15))
@@ -18,11 +18,10 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
-from cgkit.algorithms.light import illumination as il
 from cgkit.algorithms.light.conventions import Model
+from cgkit.algorithms.light.lights import Light, vec_text
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle
 from cgkit.core.kinds import Kind, as_list, parse_point3
@@ -42,7 +41,7 @@ def sub(i: int) -> str:
     return str(i).translate(_SUB)
 
 
-def refuse_lighting(eye: v.Vec | None, light: Sequence[il.Light] | None, ka: Number | None,
+def refuse_lighting(eye: v.Vec | None, light: Sequence[Light] | None, ka: Number | None,
                      kd: Number | None, ks: Number | None, ns: int | None, ia: Number,
                      model: Model) -> None:
     """Given intensities take no lighting: an option that would be ignored is an error."""
@@ -63,13 +62,12 @@ def _option_text(value: Any) -> str:
         return value
     if isinstance(value, tuple | list):
         if value and isinstance(value[0], tuple | list):
-            return " ".join(il.vec_text(x) for x in value)
-        return il.vec_text(value)
+            return " ".join(vec_text(x) for x in value)
+        return vec_text(value)
     return _STYLE.format(value)
 
 
-@dataclass(frozen=True, slots=True)
-class Lit:
+class Lit(NamedTuple):
     """The vertex intensities from the illumination model, with what the trace shows of it."""
 
     params: dict[str, Any]
@@ -87,12 +85,17 @@ _VERTEX_COLUMNS = (_VERTEX, Column("N", "N (given)", r"N \text{ (given)}", "poin
 
 
 def vertex_lighting(normals: Sequence[v.Vec], eye: v.Vec | None,
-                     light: Sequence[il.Light] | None, ka: Number | None, kd: Number | None,
+                     light: Sequence[Light] | None, ka: Number | None, kd: Number | None,
                      ks: Number | None, ns: int | None, ia: Number, model: Model) -> Lit:
     """H&B's first Gouraud step: the illumination model at each vertex, N = N_i."""
+    # The model is imported here, not with this module: shading given intensities (which
+    # imports this module for refuse_lighting) lights nothing.
+    from cgkit.algorithms.light import model as lm
+    from cgkit.algorithms.light.worksheet import WORKSHEET_COLUMNS
+
     if len(normals) != 3 or not all(any(n) for n in normals):
         raise ParamError("--normals", NORMALS.expected + ", none of them zero",
-                         " ".join(il.vec_text(n) for n in normals))
+                         " ".join(vec_text(n) for n in normals))
     if eye is None:
         raise ParamError("--eye", "the direction V to the eye X,Y,Z (with --normals)",
                          "(missing)")
@@ -103,15 +106,15 @@ def vertex_lighting(normals: Sequence[v.Vec], eye: v.Vec | None,
         if value is None:
             raise ParamError(flag, "a value (with --normals)", "(missing)")
     assert ka is not None and kd is not None and ks is not None and ns is not None
-    material = il.Material(ka, kd, ks, ns, ia)
-    lights = tuple(il.Light(*lt) for lt in light)  # a trace's params hold plain tuples
-    lits = [il.illuminate(n, (0, 0, 0), eye, lights, material, model) for n in normals]
+    material = lm.Material(ka, kd, ks, ns, ia)
+    lights = tuple(Light(*lt) for lt in light)  # a trace's params hold plain tuples
+    lits = [lm.illuminate(n, (0, 0, 0), eye, lights, material, model) for n in normals]
     values = (lits[0].total, lits[1].total, lits[2].total)
     constants = tuple(
         Constant(f"I{i}", f"I{sub(i)}", f"I_{i}", "k_a I_a + Σ I_l", lit.total,
                  Expr(" + ".join(["{amb}", *(f"{{i{s.k}}}" for s in lit.steps)]),
                       (("amb", lit.ambient), *((f"i{s.k}", s.contribution) for s in lit.steps))),
-                 note=f"V{i} lit with N{sub(i)} = {il.vec_text(n)}")
+                 note=f"V{i} lit with N{sub(i)} = {vec_text(n)}")
         for i, (n, lit) in enumerate(zip(normals, lits, strict=True), 1))
     vertices = tuple({"vertex": f"V{i}", "N": tuple(n), "unit": lit.N, "ambient": lit.ambient,
                       "intensity": lit.total}
@@ -122,7 +125,7 @@ def vertex_lighting(normals: Sequence[v.Vec], eye: v.Vec | None,
                   for line in lit.worksheet)
     notes = ["Vertex intensities (H&B's first step): the illumination model at each vertex "
              "with N = N_i. Lights and the eye are directions (at infinity): the same L and V "
-             "at every vertex, no attenuation.", il.model_note(model),
+             "at every vertex, no attenuation.", lm.model_note(model),
              *(f"V{i}: {note}" for i, lit in enumerate(lits, 1) for note in lit.notes)]
     if not all(lit.exact for lit in lits):
         notes.append("A vertex intensity is a float (an irrational length): the values "
@@ -134,7 +137,7 @@ def vertex_lighting(normals: Sequence[v.Vec], eye: v.Vec | None,
                 (Table("vertices", "Vertex intensities from the illumination model",
                        _VERTEX_COLUMNS, vertices),
                  Table("lights", f"Lighting at the vertices (model: {model.specular})",
-                       (_VERTEX, *il.columns(model, False)), per_light),
+                       (_VERTEX, *lm.columns(model, False)), per_light),
                  Table("worksheet", "Worksheet of the lighting at each vertex",
-                       (_VERTEX, *il.WORKSHEET_COLUMNS), sheet)),
+                       (_VERTEX, *WORKSHEET_COLUMNS), sheet)),
                 tuple(notes))

@@ -10,7 +10,7 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.core.exact import Number
 from cgkit.core.records import column
@@ -33,8 +33,7 @@ class NormalStep:
                       meaning="the interpolated normal")
 
 
-@dataclass(frozen=True, slots=True)
-class Normals3:
+class Normals3(NamedTuple):
     """Phong shading's context: the triangle, its vertex normals, the crossings, the point."""
 
     triangle: tuple[tr.Point, ...]

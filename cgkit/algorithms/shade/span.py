@@ -19,7 +19,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize
@@ -44,8 +44,7 @@ class SpanStep:
                                meaning="the intensity at the pixel")
 
 
-@dataclass(frozen=True, slots=True)
-class Span:
+class Span(NamedTuple):
     """The span's context: its first pixel x₀, the scan line, I at x₀ and the step ΔI."""
 
     x0: int
