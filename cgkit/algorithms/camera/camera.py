@@ -47,7 +47,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.algorithms.camera.intrinsics import (
     given_values,
@@ -116,8 +116,7 @@ class CameraStep:
     v: Number = column("v", meaning="the pixel's v = w·v / w")
 
 
-@dataclass(frozen=True, slots=True)
-class Camera:
+class Camera(NamedTuple):
     """The context of :func:`camera_step`: the world points, [R|t] and P = K[R|t]."""
 
     points: tuple[Point3, ...]

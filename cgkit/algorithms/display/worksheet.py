@@ -43,7 +43,7 @@ import inspect
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.core.exact import Number, normalize
 from cgkit.core.records import column, columns
@@ -91,8 +91,10 @@ def sheet_columns(units: bool = True) -> tuple[Column, ...]:
     return columns(Quantity if units else Formula)
 
 
-@dataclass(frozen=True, slots=True)
-class Line:
+# Line, Sheet and Worked are named tuples, not dataclasses: plain records built once per
+# run, and each dataclass costs a cold start its class creation (the rows, Formula and its
+# subclasses, are step records and stay dataclasses).
+class Line(NamedTuple):
     """A worksheet line as planned: what it is and how its value follows from known ones.
 
     ``key`` names the value for later lines (its symbol, unless that is not
@@ -123,8 +125,7 @@ class Line:
         return Expr(text, tuple((u, known[u]) for u in self.uses))
 
 
-@dataclass(frozen=True, slots=True)
-class Sheet:
+class Sheet(NamedTuple):
     """The context of :func:`sheet_step`: the given data and the planned lines."""
 
     given: tuple[tuple[str, Number], ...]
@@ -190,8 +191,7 @@ class Plan:
         return Worked(sheet, unfold(sheet_step, sheet, len(self.lines)))
 
 
-@dataclass(frozen=True, slots=True)
-class Worked:
+class Worked(NamedTuple):
     """A worked-out worksheet: its context and its rows."""
 
     sheet: Sheet

@@ -45,7 +45,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, Any, NoReturn
+from typing import Annotated, Any, NamedTuple, NoReturn
 
 from cgkit.algorithms.project.angles import Real, Surd, cos_sin, exact_cos_sin, real_value
 from cgkit.algorithms.transform.conventions import VECTORS
@@ -242,8 +242,7 @@ class ProjectionStep:
                         meaning="y of the projected point")
 
 
-@dataclass(frozen=True, slots=True)
-class Projection:
+class Projection(NamedTuple):
     """A projection's context: its matrix, the points, and which coordinates of M·P are
     x_p, y_p (``keep``, an orthographic view's) or None for x_h/h, y_h/h."""
 

@@ -52,8 +52,8 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from fractions import Fraction
+from typing import NamedTuple
 
 from cgkit.algorithms.transform.words import (
     Derived,
@@ -77,8 +77,7 @@ MAX_OPERATIONS = 100
 __all__ = ["Derived", "Elementary", "Plan", "num", "parse", "vec"]
 
 
-@dataclass(frozen=True, slots=True)
-class Plan:
+class Plan(NamedTuple):
     """A parsed spec: its operations as written, the elementary matrices in order applied."""
 
     dim: int

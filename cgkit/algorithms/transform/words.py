@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
 from fractions import Fraction
+from typing import NamedTuple
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, parse_number
@@ -24,8 +24,7 @@ from cgkit.maths.surds import Scalar, text
 _STYLE = NumberStyle()
 
 
-@dataclass(frozen=True, slots=True)
-class Elementary:
+class Elementary(NamedTuple):
     """One elementary matrix: what it does, its symbol and its column-vector form."""
 
     op: str
@@ -33,8 +32,7 @@ class Elementary:
     matrix: mx.Matrix
 
 
-@dataclass(frozen=True, slots=True)
-class Derived:
+class Derived(NamedTuple):
     """A quantity computed on the way, with the operation it belongs to."""
 
     item: str
