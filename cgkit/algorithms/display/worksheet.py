@@ -79,13 +79,6 @@ class Quantity(Formula):
                        meaning="the value's unit")
 
 
-@dataclass(frozen=True, slots=True)
-class ScanQuantity(Quantity):
-    """A :class:`Quantity` of one section of the worksheet (``interlaced``, ``progressive``)."""
-
-    scan: str = ""
-
-
 def sheet_columns(units: bool = True) -> tuple[Column, ...]:
     """The worksheet's columns: quantity, symbol, formula, substituted, value (and unit)."""
     return columns(Quantity if units else Formula)
@@ -156,6 +149,10 @@ def sheet_step(s: Sheet, prev: Formula | None, i: int, work: Work) -> Formula:
         return Formula(line.k, name, symbol, formula, substituted, value)
     unit = work("unit", lambda: line.unit)
     if line.scan:
+        # Imported here: only a worksheet in sections (the refresh worksheet of ``display
+        # screen``) has these rows, and a step record costs every cold start its class.
+        from cgkit.algorithms.display.scan import ScanQuantity
+
         return ScanQuantity(line.k, name, symbol, formula, substituted, value, unit, line.scan)
     return Quantity(line.k, name, symbol, formula, substituted, value, unit)
 

@@ -30,8 +30,6 @@ from cgkit.algorithms.project.projections import (
     POINTS,
     Matrix,
     Points,
-    Projection,
-    ProjectionStep,
     Real,
     Surd,
     _zero,
@@ -40,11 +38,15 @@ from cgkit.algorithms.project.projections import (
     number,
     parsed,
     points3,
-    projected_trace,
-    projection_step,
     real_value,
     spell_points,
     visible,
+)
+from cgkit.algorithms.project.rows import (
+    Projection,
+    ProjectionStep,
+    projected_trace,
+    projection_step,
 )
 from cgkit.algorithms.project.slips import CABINET, CAVALIER, OBLIQUE, ORTHOGRAPHIC
 from cgkit.algorithms.transform.conventions import VECTORS

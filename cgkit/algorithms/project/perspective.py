@@ -51,8 +51,6 @@ from cgkit.algorithms.project.projections import (
     Matrix,
     Point3,
     Points,
-    Projection,
-    ProjectionStep,
     _zero,
     apply,
     fail,
@@ -60,10 +58,14 @@ from cgkit.algorithms.project.projections import (
     over,
     point3,
     points3,
-    projected_trace,
-    projection_step,
     spell_points,
     visible,
+)
+from cgkit.algorithms.project.rows import (
+    Projection,
+    ProjectionStep,
+    projected_trace,
+    projection_step,
 )
 from cgkit.algorithms.project.slips import PERSPECTIVE, VANISHING
 from cgkit.algorithms.transform.conventions import VECTORS

@@ -6,9 +6,10 @@ and divided by h: (x_p, y_p) = (x_h / h, y_h / h).  One table row per point.
 The projections are in :mod:`cgkit.algorithms.project.parallel` (orthographic,
 oblique, cavalier, cabinet) and :mod:`cgkit.algorithms.project.perspective`
 (perspective, vanishing points); this module holds their points and checked
-arguments, the exact arithmetic of M·P, the step record and its step
-function, the matrix table and the trace (:mod:`cgkit.algorithms.camera.camera`
-uses them too); exact cosines and sines are in
+arguments, the exact arithmetic of M·P and the matrix table
+(:mod:`cgkit.algorithms.camera` uses them too); the step record, its step
+function and the trace are in :mod:`cgkit.algorithms.project.rows` (the
+camera has its own rows); exact cosines and sines are in
 :mod:`cgkit.algorithms.project.angles`.
 
 Decisions stated once
@@ -24,7 +25,8 @@ Decisions stated once
     M·P skips exact zeros, so a point with z = 0 stays exact.
     *A row, as by hand:* the point, M·P row by row, then x_p = x_h/h and
     y_p = y_h/h from that row's own x_h, y_h and h
-    (:func:`projection_step`), so a slip in h carries into x_p and y_p.
+    (:func:`~cgkit.algorithms.project.rows.projection_step`), so a slip in h carries
+    into x_p and y_p.
     The rows are independent: each point is projected on its own.
     *Input.*  Run functions take parsed values or command-line text;
     coordinates are exact (a Python float is read as its decimal ``repr``);
@@ -43,20 +45,15 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, Any, NamedTuple, NoReturn
+from typing import Annotated, Any, NoReturn
 
 from cgkit.algorithms.project.angles import Real, Surd, cos_sin, exact_cos_sin, real_value
-from cgkit.algorithms.transform.conventions import VECTORS
-from cgkit.core.conventions import Convention
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize
 from cgkit.core.kinds import Kind, listing, parse_point3
 from cgkit.core.params import Arg, Param
-from cgkit.core.records import column
-from cgkit.core.steps import Work
-from cgkit.core.trace import Column, Constant, Table, Trace
+from cgkit.core.trace import Column, Table
 
 Point3 = tuple[Number, Number, Number]
 Matrix = tuple[tuple[Number, ...], ...]
@@ -221,69 +218,6 @@ def transpose(m: Matrix) -> Matrix:
     return tuple(zip(*m, strict=True))
 
 
-# -- the step record, its step function and the table -----------------------------------
-
-@dataclass(frozen=True, slots=True)
-class ProjectionStep:
-    """One point: P = (x, y, z), M·P = (x_h, y_h, z_h, h) and (x_p, y_p) = (x_h/h, y_h/h)."""
-
-    k: int = column("k")
-    # The given point: a student's table may leave these out.
-    x: Number = column("x", given=True, meaning="x of the given point")
-    y: Number = column("y", given=True, meaning="y of the given point")
-    z: Number = column("z", given=True, meaning="z of the given point")
-    xh: Number = column("xₕ", "x_h", meaning="x_h, the first row of M·P")
-    yh: Number = column("yₕ", "y_h", meaning="y_h, the second row of M·P")
-    zh: Number = column("zₕ", "z_h", meaning="z_h, the third row of M·P")
-    h: Number = column("h", meaning="h, the homogeneous coordinate of M·P")
-    xp: Number = column("xₚ", "x_p", aliases=("x'", "x′", "xp", "x_p"),
-                        meaning="x of the projected point")
-    yp: Number = column("yₚ", "y_p", aliases=("y'", "y′", "yp", "y_p"),
-                        meaning="y of the projected point")
-
-
-class Projection(NamedTuple):
-    """A projection's context: its matrix, the points, and which coordinates of M·P are
-    x_p, y_p (``keep``, an orthographic view's) or None for x_h/h, y_h/h."""
-
-    m: Matrix
-    points: tuple[Point3, ...]
-    keep: tuple[int, int] | None = None
-
-
-def projection_step(ctx: Projection, prev: ProjectionStep | None, i: int,
-                    work: Work) -> ProjectionStep:
-    """Row k = i: point k, M·P row by row, then x_p, y_p from this row's x_h, y_h and h.
-
-    Examples
-    --------
-    A student who wrote h = 2 for (1, 2, 3) under d = 5 (h is 8/5) divides by their 2:
-
-    >>> from cgkit.core.steps import resync
-    >>> m = ((1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 0, 0), (0, 0, Fraction(1, 5), 1))
-    >>> resync(projection_step, Projection(m, ((1, 2, 3),)), None, 0, {"h": 2})["xp"]
-    Fraction(1, 2)
-    """
-    x = work("x", lambda: ctx.points[i][0])
-    y = work("y", lambda: ctx.points[i][1])
-    z = work("z", lambda: ctx.points[i][2])
-
-    def row(j: int) -> Number:
-        """Row j of M·P, for this row's own point."""
-        return apply(ctx.m, (x, y, z, 1))[j]
-
-    xh, yh = work("xh", lambda: row(0)), work("yh", lambda: row(1))
-    zh, h = work("zh", lambda: row(2)), work("h", lambda: row(3))
-    if ctx.keep is None:
-        xp = work("xp", lambda: over(xh, h))
-        yp = work("yp", lambda: over(yh, h))
-    else:
-        u, v = ctx.keep
-        xp = work("xp", lambda: (xh, yh, zh)[u])
-        yp = work("yp", lambda: (xh, yh, zh)[v])
-    return ProjectionStep(i, x, y, z, xh, yh, zh, h, xp, yp)
-
-
 def visible(m: Matrix, pts: Sequence[Point3], p: Param) -> tuple[Point3, ...]:
     """The points, refusing one with no image (h = 0) before any row is worked out."""
     for x, y, z in pts:
@@ -298,10 +232,6 @@ def _col(key: str, label: str, latex: str = "", kind: str = "number") -> Column:
     return Column(key, label, latex or label, kind)
 
 
-_IN = (("x", "x"), ("y", "y"), ("z", "z"), ("1", "1"))
-_OUT = (("xₕ", "x_h"), ("yₕ", "y_h"), ("zₕ", "z_h"), ("h", "h"))
-
-
 def matrix_table(m: Matrix, key: str, title: str, symbol: tuple[str, str],
                  rows: Sequence[tuple[str, str]], cols: Sequence[tuple[str, str]]) -> Table:
     """A matrix as a table: one row per matrix row, labelled by what it computes."""
@@ -311,49 +241,6 @@ def matrix_table(m: Matrix, key: str, title: str, symbol: tuple[str, str],
         {"row": rows[i][0], **{f"c{j}": v for j, v in enumerate(r)}} for i, r in enumerate(m)))
 
 
-def _oriented(m: Matrix, conv: Convention) -> tuple[Matrix, Table, str]:
-    """The matrix as the ``vectors`` convention writes it, its table and a note."""
-    if conv[VECTORS] == "row":
-        shown = transpose(m)
-        return shown, matrix_table(shown, "matrix", "Matrix Mᵀ", ("Mᵀ", "M^T"), _IN, _OUT), (
-            "Row vectors: P_h = [x y z 1]·Mᵀ.")
-    return m, matrix_table(m, "matrix", "Matrix M", ("M", "M"), _OUT, _IN), (
-        "Column vectors: P_h = M·(x, y, z, 1).")
-
-
-def projected_trace(title: str, params: dict[str, Any], conv: Convention,
-                    constants: Sequence[Constant], columns: tuple[Column, ...],
-                    steps: Sequence[Any], m: Matrix,
-                    projected: Sequence[tuple[Number, Number] | None], notes: Sequence[str],
-                    context: Any) -> Trace:
-    """The trace of a projection: its table, the matrix as ``conv`` writes it, the images."""
-    shown, table, note = _oriented(m, conv)
-    seen = [q for q in projected if q is not None]
-    return Trace.of(
-        title, {k: v for k, v in params.items() if v is not None},
-        constants=tuple(constants), columns=columns, steps=tuple(steps),
-        result={"points": list(projected), "matrix": shown, "pixels": [],
-                "shapes": [{"kind": "points", "role": "result", "points": seen,
-                            "name": "image of the labelled 3-D point",
-                            "step": max(0, len(steps) - 1)}],
-                "marks": _marks(steps, projected)},
-        tables=(table,), notes=(*notes, note), context=context)
-
-
-def _marks(steps: Sequence[Any], projected: Sequence[tuple[Number, Number] | None]
-           ) -> list[dict[str, Any]]:
-    """For pictures: each row's image, from its row on, labelled with the 3-D point (or
-    direction) it comes from."""
-    out = []
-    for k, (s, q) in enumerate(zip(steps, projected, strict=True)):
-        if q is not None:
-            given = (s.x, s.y, s.z) if hasattr(s, "x") else (s.dx, s.dy, s.dz)
-            out.append({"kind": "point", "role": "result", "points": [q], "step": k,
-                        "name": "image of the labelled 3-D point",
-                        "labels": [spell_points([given])]})
-    return out
-
-
 POINTS3 = listing(POINT3, "points3", f"1 to {MAX_POINTS} 3-D points X,Y,Z such as 1,2,3 "
                   "0,0,1/2", hi=MAX_POINTS)
 Points = Annotated[tuple[Point3, ...], POINTS3,
@@ -361,7 +248,6 @@ Points = Annotated[tuple[Point3, ...], POINTS3,
 POINTS = Param("points", POINTS3, "")
 """How error messages name the points (``POINTS``)."""
 
-__all__ = ["POINT3", "POINTS", "Matrix", "Point3", "Points", "Projection", "ProjectionStep",
-           "Real", "Surd", "apply", "cos_sin", "exact", "exact_cos_sin", "fail", "matmul",
-           "matrix_table", "number", "over", "parsed", "point3", "points3", "projected_trace",
-           "projection_step", "real_value", "spell_points", "transpose", "visible"]
+__all__ = ["POINT3", "POINTS", "Matrix", "Point3", "Points", "Real", "Surd", "apply", "cos_sin",
+           "exact", "exact_cos_sin", "fail", "matmul", "matrix_table", "number", "over",
+           "parsed", "point3", "points3", "real_value", "spell_points", "transpose", "visible"]
