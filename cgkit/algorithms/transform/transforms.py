@@ -147,21 +147,41 @@ def _notes(row: bool, order: str, composite: mx.Matrix,
     return tuple(notes)
 
 
-def _stages(plan: Plan, points: Sequence[Point]) -> list[dict[str, Any]]:
-    """For pictures: the vertices after the first k matrices, shown in row k.
+def _products(plan: Plan) -> list[mx.Matrix]:
+    """Mₖ·(Mₖ₋₁·…·M₁) for each k, in column form: one product a row, not k."""
+    out: list[mx.Matrix] = []
+    m = mx.identity(plan.dim + 1)
+    for e in plan.steps:
+        m = mx.matmul(e.matrix, m)
+        out.append(m)
+    return out
+
+
+def _stages(plan: Plan, points: Sequence[Point],
+            products: Sequence[mx.Matrix]) -> list[dict[str, Any]]:
+    """For pictures: the vertices after the first k matrices (``products[k - 1]``), shown
+    in row k.
 
     The stages are the same for row and column vectors (the product is
     transposed, not reordered), so they are computed in column form.
     """
-    out: list[dict[str, Any]] = []
-    m = mx.identity(plan.dim + 1)
-    for row, e in enumerate(plan.steps):
-        m = mx.matmul(e.matrix, m)  # Mₖ·(Mₖ₋₁·…·M₁): one product a row, not k
-        out.append({"role": "viewport", "kind": "polygon", "step": row, "until": row,
-                    "points": [_plot(mx.apply(m, p)) for p in points],
-                    "name": "after the matrices so far",
-                    "labels": [f"{c}{_sub(row + 1)}" for c in _labels(len(points))]})
-    return out
+    return [{"role": "viewport", "kind": "polygon", "step": row, "until": row,
+             "points": [_plot(mx.apply(m, p)) for p in points],
+             "name": "after the matrices so far",
+             "labels": [f"{c}{_sub(row + 1)}" for c in _labels(len(points))]}
+            for row, m in enumerate(products)]
+
+
+def _composite(plan: Plan, forms: Sequence[mx.Matrix], row: bool,
+               products: Sequence[mx.Matrix]) -> mx.Matrix:
+    """M = Mn·…·M1 (column vectors) or M1·…·Mn (rows, the transposes)."""
+    if len(products) > 1 and all(is_exact(x) for e in plan.steps for r in e.matrix for x in r):
+        # Exact products are associative, and every entry a product makes is in its one
+        # canonical form: Mn·(…·(M2·M1)), the last stage's product, has the same entries as
+        # the chain multiplied again from the left.  Float products are not associative:
+        # with a float entry the chain is multiplied in its own order.
+        return mx.transpose(products[-1]) if row else products[-1]
+    return mx.product(forms if row else forms[::-1], plan.dim + 1)
 
 
 def _sub(n: int) -> str:
@@ -178,7 +198,8 @@ def _run(plan: Plan, spec: str, points: Sequence[Point], convention: Convention,
     forms = [mx.transpose(e.matrix) if row else e.matrix for e in plan.steps]
     names = [e.name for e in plan.steps]
     # Column vectors: M = Mn·…·M1 (the first matrix applied is rightmost); rows: M1·…·Mn.
-    composite = mx.product(forms if row else forms[::-1], plan.dim + 1)
+    products = _products(plan)
+    composite = _composite(plan, forms, row, products)
     order = "·".join(names if row else names[::-1]) or "I"
     images = [mx.apply_row(composite, p) if row else mx.apply(composite, p) for p in points]
     steps = [MatrixStep(k, e.op, e.name, _shown(m))
@@ -210,7 +231,7 @@ def _run(plan: Plan, spec: str, points: Sequence[Point], convention: Convention,
                 {"role": "result", "kind": "polygon", "points": [_plot(q) for q in images],
                  "name": f"after: {rule}", "labels": [f"{c}′" for c in _labels(len(points))],
                  "step": n}],
-            "marks": _stages(plan, points),
+            "marks": _stages(plan, points, products),
         },
         tables=tuple(tables),
         notes=_notes(row, order, composite, images, plan.dim))
