@@ -57,7 +57,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 from cgkit.algorithms.light.conventions import SWITCHES, Model, model
 from cgkit.algorithms.light.lights import LIGHTS, Light
 from cgkit.algorithms.shade.lit import NORMALS, Lit, refuse_lighting, vertex_lighting
-from cgkit.algorithms.shade.normals import Normals3, NormalStep, phong_step
+from cgkit.algorithms.shade.normals import Normals3, phong_step
 from cgkit.algorithms.shade.slips import FLAT, GOURAUD, PHONG
 from cgkit.algorithms.shade.span import (
     SpanStep,
@@ -95,6 +95,7 @@ from cgkit.maths import vectors as v
 
 if TYPE_CHECKING:
     from cgkit.algorithms.light.model import Lighting
+    from cgkit.algorithms.shade.normalrows import NormalStep
 
 _STYLE = NumberStyle()
 # A list (docs/grammar.md): ``0.2,0.6,1`` or ``0.2 0.6 1``, as the A-buffer's intensities.
@@ -290,6 +291,7 @@ def _phong_trace(s: Normals3, steps: tuple[NormalStep, ...], lit: Lighting,
                  params: dict[str, Any], notes: list[str], m: Model) -> Trace:
     from cgkit.algorithms.light.model import columns as light_columns
     from cgkit.algorithms.light.worksheet import WORKSHEET_COLUMNS
+    from cgkit.algorithms.shade.normalrows import NormalStep
 
     xp, ys = s.point
     return Trace.of(

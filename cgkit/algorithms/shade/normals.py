@@ -1,5 +1,7 @@
 """Phong shading's step table: the normal at a, at b and across the span at p.
 
+The rows are :class:`~cgkit.algorithms.shade.normalrows.NormalStep` records.
+
 Examples
 --------
 >>> from fractions import Fraction
@@ -9,28 +11,14 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
-from cgkit.core.exact import Number
-from cgkit.core.records import column
 from cgkit.core.steps import Work
 from cgkit.maths import triangles as tr
 from cgkit.maths import vectors as v
 
-
-@dataclass(frozen=True, slots=True)
-class NormalStep:
-    """One interpolated normal: at crossing a, crossing b or the point p."""
-
-    k: int = column("k")
-    at: str = column("at", r"\text{at}", kind="text", aliases=("where", "point"),
-                     meaning="where the normal is: a, b or p")
-    edge: str = column("edge", r"\text{edge}", kind="text", aliases=("along",),
-                       meaning="the edge (or the span) it is interpolated along")
-    x: Number = column("x", meaning="its x on the scan line")
-    N: v.Vec = column("N", kind="point", aliases=("normal", "n"),
-                      meaning="the interpolated normal")
+if TYPE_CHECKING:
+    from cgkit.algorithms.shade.normalrows import NormalStep
 
 
 class Normals3(NamedTuple):
@@ -60,6 +48,7 @@ def phong_step(s: Normals3, prev: NormalStep | None, k: int, work: Work) -> Norm
     >>> from fractions import Fraction
     >>> from cgkit.algorithms.light.model import Light
     >>> from cgkit.algorithms.shade.interpolation import phong_shading
+    >>> from cgkit.algorithms.shade.normalrows import NormalStep
     >>> t = phong_shading((5, 5), ((0, 0), (10, 0), (5, 10)),
     ...                   normals=((0, 0, 1), (0, 0, 1), (0, 0, 1)), eye=(0, 0, 1),
     ...                   light=[Light(0, 0, 1)], ka=0, kd=1, ks=0, ns=1)
@@ -67,6 +56,10 @@ def phong_step(s: Normals3, prev: NormalStep | None, k: int, work: Work) -> Norm
     ...            PLAIN).N
     (0, 0, 2)
     """
+    # The record is imported here: the module declaring this step (beside flat and Gouraud
+    # shading, which have none of its rows) need not create its class at every cold start.
+    from cgkit.algorithms.shade.normalrows import NormalStep
+
     c = s.a if k == 0 else s.b
     at = work("at", lambda: "abp"[k])
     edge = work("edge", lambda: "span" if k == 2 else f"V{c.i}V{c.j}")
