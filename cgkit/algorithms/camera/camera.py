@@ -116,6 +116,8 @@ class CameraStep:
     v: Number = column("v", meaning="the pixel's v = w·v / w")
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Camera(NamedTuple):
     """The context of :func:`camera_step`: the world points, [R|t] and P = K[R|t]."""
 

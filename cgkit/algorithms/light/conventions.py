@@ -41,6 +41,8 @@ CLAMP = Switch("clamp", 24, "negative dot products in the illumination model", (
 SWITCHES = (SPECULAR, NORMALIZE, CLAMP)
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Model(NamedTuple):
     """The reflection-model choices a convention makes (see the switches above)."""
 

@@ -64,6 +64,8 @@ HB_MODEL = Model()
 ATTENUATION = v.numbers(3, "coefficients a0,a1,a2 >= 0, not all 0, e.g. 1,0,0")
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Material(NamedTuple):
     """Reflection coefficients, specular exponent and ambient intensity."""
 
@@ -128,6 +130,8 @@ def model_note(m: Model) -> str:
             f"normalize = {m.normalize}, clamp = {m.clamp}.")
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Scene(NamedTuple):
     """The step's context: the surface point and its N and V (unit if normalised), the
     lights, the material, the model and the attenuation coefficients."""
@@ -259,6 +263,8 @@ def scene(normal: v.Vec, point: v.Vec, eye: v.Vec, lights: Sequence[Light],
     return s
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Lighting(NamedTuple):
     """The evaluated model: per-light rows, the worksheet lines and the total.
 

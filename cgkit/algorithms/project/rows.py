@@ -59,6 +59,8 @@ class ProjectionStep:
                         meaning="y of the projected point")
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Projection(NamedTuple):
     """A projection's context: its matrix, the points, and which coordinates of M·P are
     x_p, y_p (``keep``, an orthographic view's) or None for x_h/h, y_h/h."""

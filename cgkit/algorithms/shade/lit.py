@@ -67,6 +67,8 @@ def _option_text(value: Any) -> str:
     return _STYLE.format(value)
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Lit(NamedTuple):
     """The vertex intensities from the illumination model, with what the trace shows of it."""
 

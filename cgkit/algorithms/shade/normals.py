@@ -21,6 +21,8 @@ if TYPE_CHECKING:
     from cgkit.algorithms.shade.normalrows import NormalStep
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Normals3(NamedTuple):
     """Phong shading's context: the triangle, its vertex normals, the crossings, the point."""
 

@@ -44,6 +44,8 @@ class SpanStep:
                                meaning="the intensity at the pixel")
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Span(NamedTuple):
     """The span's context: its first pixel x₀, the scan line, I at x₀ and the step ΔI."""
 

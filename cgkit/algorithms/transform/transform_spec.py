@@ -77,6 +77,8 @@ MAX_OPERATIONS = 100
 __all__ = ["Derived", "Elementary", "Plan", "num", "parse", "vec"]
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Plan(NamedTuple):
     """A parsed spec: its operations as written, the elementary matrices in order applied."""
 

@@ -24,6 +24,8 @@ from cgkit.maths.surds import Scalar, text
 _STYLE = NumberStyle()
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Elementary(NamedTuple):
     """One elementary matrix: what it does, its symbol and its column-vector form."""
 
@@ -32,6 +34,8 @@ class Elementary(NamedTuple):
     matrix: mx.Matrix
 
 
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
 class Derived(NamedTuple):
     """A quantity computed on the way, with the operation it belongs to."""
 
