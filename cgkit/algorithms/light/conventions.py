@@ -15,7 +15,7 @@ Model(specular='blinn', normalize='yes', clamp='no')
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from cgkit.core.conventions import Convention, Switch
 
@@ -41,8 +41,9 @@ CLAMP = Switch("clamp", 24, "negative dot products in the illumination model", (
 SWITCHES = (SPECULAR, NORMALIZE, CLAMP)
 
 
-@dataclass(frozen=True, slots=True)
-class Model:
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
+class Model(NamedTuple):
     """The reflection-model choices a convention makes (see the switches above)."""
 
     specular: str = "phong"

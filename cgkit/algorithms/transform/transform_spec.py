@@ -52,8 +52,8 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from fractions import Fraction
+from typing import NamedTuple
 
 from cgkit.algorithms.transform.words import (
     Derived,
@@ -77,8 +77,9 @@ MAX_OPERATIONS = 100
 __all__ = ["Derived", "Elementary", "Plan", "num", "parse", "vec"]
 
 
-@dataclass(frozen=True, slots=True)
-class Plan:
+# A named tuple, not a dataclass: a plain record, built once and never changed, and a
+# dataclass costs every cold start that imports it its class creation.
+class Plan(NamedTuple):
     """A parsed spec: its operations as written, the elementary matrices in order applied."""
 
     dim: int
