@@ -35,61 +35,18 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import FrozenInstanceError
+from dataclasses import dataclass
 from fractions import Fraction
 from typing import TypeAlias
 
 from cgkit.core.exact import Number, normalize
 
 
+@dataclass(frozen=True, slots=True)
 class Surd:
-    """``Σ q·√k`` with at least one irrational term; terms sorted by radicand, none zero.
+    """``Σ q·√k`` with at least one irrational term; terms sorted by radicand, none zero."""
 
-    It behaves as ``@dataclass(frozen=True, slots=True)`` with one field ``terms``
-    (the same ``__init__``, ``repr``, ``==``, ``hash``, frozenness and pickling), written
-    out: creating that dataclass costs every cold start that touches a surd (a 3-D
-    rotation, a unit vector's length) about 4 M instructions of generated code.
-
-    Examples
-    --------
-    >>> s = Surd(((2, Fraction(1, 2)),))
-    >>> s, s == Surd(((2, Fraction(1, 2)),)), float(s)
-    (Surd(terms=((2, Fraction(1, 2)),)), True, 0.7071067811865476)
-    >>> s.terms = ()
-    Traceback (most recent call last):
-    dataclasses.FrozenInstanceError: cannot assign to field 'terms'
-    """
-
-    __slots__ = ("terms",)
-    __match_args__ = ("terms",)
     terms: tuple[tuple[int, Fraction], ...]
-
-    def __init__(self, terms: tuple[tuple[int, Fraction], ...]) -> None:
-        object.__setattr__(self, "terms", terms)
-
-    def __repr__(self) -> str:
-        return f"Surd(terms={self.terms!r})"
-
-    def __eq__(self, other: object) -> bool:
-        if other.__class__ is self.__class__:
-            assert isinstance(other, Surd)
-            return self.terms == other.terms
-        return NotImplemented
-
-    def __hash__(self) -> int:
-        return hash((self.terms,))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise FrozenInstanceError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise FrozenInstanceError(f"cannot delete field {name!r}")
-
-    def __getstate__(self) -> list[object]:
-        return [self.terms]
-
-    def __setstate__(self, state: list[object]) -> None:
-        object.__setattr__(self, "terms", state[0])
 
     def __float__(self) -> float:
         return math.fsum(float(q) * math.sqrt(k) for k, q in self.terms)

@@ -11,7 +11,7 @@ Glossary: φ an angle in degrees; a + b·√n a :class:`Surd`.
 from __future__ import annotations
 
 import math
-from dataclasses import FrozenInstanceError
+from dataclasses import dataclass
 from fractions import Fraction
 
 from cgkit.core.exact import Number, NumberStyle, normalize
@@ -19,58 +19,20 @@ from cgkit.core.exact import Number, NumberStyle, normalize
 _TEXT = NumberStyle("fractions", unicode_minus=True)
 
 
+@dataclass(frozen=True, slots=True)
 class Surd:
     """a + b·√n with rational a, b and n in {1, 2, 3}: an exact cos/sin, or a coordinate.
-
-    It behaves as ``@dataclass(frozen=True, slots=True)`` with the fields ``a``, ``b``
-    (default 0) and ``n`` (default 1): the same ``__init__``, ``repr``, ``==``, ``hash``,
-    frozenness and pickling, written out, because creating that dataclass costs every cold
-    start of a projection or camera command about 4 M instructions of generated code.
 
     Examples
     --------
     >>> c, s = exact_cos_sin(45)
     >>> str(c), str(c.times(2).plus(1)), str(s.times(Fraction(-1, 2)))
     ('√2/2', '1 + √2', '−√2/4')
-    >>> c
-    Surd(a=Fraction(0, 1), b=Fraction(1, 2), n=2)
     """
 
-    __slots__ = ("a", "b", "n")
-    __match_args__ = ("a", "b", "n")
     a: Fraction
-    b: Fraction
-    n: int
-
-    def __init__(self, a: Fraction, b: Fraction = Fraction(0), n: int = 1) -> None:
-        object.__setattr__(self, "a", a)
-        object.__setattr__(self, "b", b)
-        object.__setattr__(self, "n", n)
-
-    def __repr__(self) -> str:
-        return f"Surd(a={self.a!r}, b={self.b!r}, n={self.n!r})"
-
-    def __eq__(self, other: object) -> bool:
-        if other.__class__ is self.__class__:
-            assert isinstance(other, Surd)
-            return (self.a, self.b, self.n) == (other.a, other.b, other.n)
-        return NotImplemented
-
-    def __hash__(self) -> int:
-        return hash((self.a, self.b, self.n))
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise FrozenInstanceError(f"cannot assign to field {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise FrozenInstanceError(f"cannot delete field {name!r}")
-
-    def __getstate__(self) -> list[object]:
-        return [self.a, self.b, self.n]
-
-    def __setstate__(self, state: list[object]) -> None:
-        for name, value in zip(self.__slots__, state, strict=True):
-            object.__setattr__(self, name, value)
+    b: Fraction = Fraction(0)
+    n: int = 1
 
     @staticmethod
     def of(a: Number, b: Number = 0, n: int = 1) -> Surd:
