@@ -42,9 +42,9 @@ from __future__ import annotations
 import functools
 import itertools
 from collections.abc import Sequence
-from dataclasses import dataclass, field, make_dataclass, replace
+from dataclasses import dataclass, make_dataclass
 from fractions import Fraction
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 from cgkit.algorithms.curve.bernstein import (
     SUB,
@@ -59,7 +59,7 @@ from cgkit.algorithms.curve.bernstein import (
     weighted_table,
 )
 from cgkit.algorithms.curve.poly import (
-    ControlPoints,
+    Control,
     Vec,
     control_points,
     lerp,
@@ -78,11 +78,6 @@ from cgkit.core.steps import PLAIN, Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Constant, Expr, Table, Trace, check_length
 
 _STYLE = NumberStyle()
-
-Control = Annotated[ControlPoints,
-                    Arg("the control points P0 P1 ... Pn, each X,Y", ("--points",))]
-"""The control points as both commands take them (``--points`` is the older spelling)."""
-
 
 def _text(v: Number) -> str:
     return _STYLE.format(v)
@@ -111,8 +106,7 @@ def _row_type(n: int) -> Any:
     ], frozen=True, slots=True)
 
 
-@dataclass(frozen=True, slots=True)
-class Blending:
+class Blending(NamedTuple):
     """A Bernstein table's context: the control points and the parameters, one row each."""
 
     points: tuple[Vec, ...]
@@ -221,8 +215,7 @@ class CasteljauStep:
                         meaning="the level-r point (1 − t)·P_i^(r−1) + t·P_{i+1}^(r−1)")
 
 
-@dataclass(frozen=True, slots=True)
-class Triangle:
+class Triangle(NamedTuple):
     """de Casteljau's context: the control points, t, and the levels the rows have built.
 
     ``levels[r]`` are the points of level r as the table works them out
@@ -231,7 +224,7 @@ class Triangle:
 
     points: tuple[Vec, ...]
     t: Number
-    levels: tuple[tuple[Vec, ...], ...] = field(default=())
+    levels: tuple[tuple[Vec, ...], ...] = ()
 
     def place(self, k: int) -> tuple[int, int]:
         """Row k's level r and index i (level r has n + 1 − r points)."""
@@ -275,7 +268,7 @@ def triangle(pts: tuple[Vec, ...], t: Number) -> tuple[Triangle, tuple[Casteljau
         first = len(rows)
         for _ in range(len(pts) - len(tri.levels)):
             rows.append(casteljau_step(tri, rows[-1] if rows else None, len(rows), PLAIN))
-        tri = replace(tri, levels=(*tri.levels, tuple(s.point for s in rows[first:])))
+        tri = tri._replace(levels=(*tri.levels, tuple(s.point for s in rows[first:])))
     return tri, tuple(rows)
 
 

@@ -38,9 +38,7 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import Annotated
 
-from cgkit.algorithms.curve.bezier import Control
 from cgkit.algorithms.curve.conventions import BSPLINE_D, BSPLINE_KNOTS, level
-from cgkit.algorithms.curve.conventions import order as order_of
 from cgkit.algorithms.curve.coxdeboor import (
     Basis,
     basis_polynomials,
@@ -50,8 +48,18 @@ from cgkit.algorithms.curve.coxdeboor import (
     level_polynomials,
     recursion_note,
 )
-from cgkit.algorithms.curve.knots import KNOTS, Knots, knot_table, knot_vector, last_span
+from cgkit.algorithms.curve.knots import (
+    KNOTS,
+    Knots,
+    Spec,
+    interval,
+    knot_table,
+    knot_vector,
+    last_span,
+    order_given,
+)
 from cgkit.algorithms.curve.poly import (
+    Control,
     Poly,
     Vec,
     control_points,
@@ -66,43 +74,18 @@ from cgkit.algorithms.curve.poly import (
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize
-from cgkit.core.kinds import POSITIVE, Real
+from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
 from cgkit.core.registry import FIGURE, algorithm
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Constant, Expr, Table, Trace, check_length
 
 _STYLE = NumberStyle()
-_FRACTIONS = NumberStyle("fractions")
 
 
 def _text(v: Number) -> str:
     return _STYLE.format(v)
 
 
-def _order(n: int, conv: Convention, given: dict[str, int]) -> int:
-    """The order from exactly one of ``--order``, ``--degree`` or the older ``--d``."""
-    if not given:
-        raise ParamError("--order", f"the order K (or --degree P) with 2 <= K <= {n + 1} for "
-                         f"{n + 1} control points", "nothing")
-    if len(given) > 1:
-        flags = [f"--{name}" for name in given]
-        raise ParamError(flags[1], f"{' or '.join(flags)}, not both", given[flags[1][2:]])
-    (name, value), = given.items()
-    if name == "d":
-        word = "order" if conv[BSPLINE_D] == "order" else "degree"
-        lo, hi = (2, n + 1) if word == "order" else (1, n)
-        if not lo <= value <= hi:
-            raise ParamError("--d", f"the {word} d with {lo} <= d <= {hi} for {n + 1} control "
-                             "points", value)
-        return order_of(conv, value)
-    lo, hi, symbol = (2, n + 1, "K") if name == "order" else (1, n, "P")
-    if not lo <= value <= hi:
-        raise ParamError(f"--{name}", f"the {name} {symbol} with {lo} <= {symbol} <= {hi} for "
-                         f"{n + 1} control points", value)
-    return value if name == "order" else value + 1
-
-
-Spec = Annotated[int | None, POSITIVE]
 
 
 @algorithm("curve", "bspline", "B-spline (Cox–de Boor)",
@@ -154,7 +137,7 @@ def bspline(points: Control, *,
     pts = control_points(points, "POINTS", 2)
     n = len(pts) - 1
     given = {k: v for k, v in (("order", order), ("degree", degree), ("d", d)) if v is not None}
-    k = _order(n, convention, given)
+    k = order_given(n, convention, given)
     u_knots = knot_vector(knots, n, k, convention)
     check_length(k * (n + k), max_steps)
     if u is None or not u_knots[0] <= u <= u_knots[-1]:
@@ -259,17 +242,6 @@ def _pieces(knots: Sequence[Number], pts: Sequence[Vec], n: int, d: int) -> list
 
 
 _SPAN = Column("span", "[u_j, u_j+1)", "[u_j, u_{j+1})", "text")
-
-
-def interval(a: Number, b: Number) -> str:
-    """A span as the notes write it, half open: ``[1, 2)``.
-
-    Examples
-    --------
-    >>> interval(0, Fraction(1, 3))
-    '[0, 1/3)'
-    """
-    return f"[{_FRACTIONS.format(a)}, {_FRACTIONS.format(b)})"  # knots as typed: 1/3, not 0.33
 
 
 Level = tuple[int, int, int, tuple[Number, Number], Poly]

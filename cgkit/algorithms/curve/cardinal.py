@@ -44,12 +44,12 @@ import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 from cgkit.algorithms.curve.bernstein import blend
-from cgkit.algorithms.curve.bezier import Control
 from cgkit.algorithms.curve.constraints import CARDINAL
 from cgkit.algorithms.curve.poly import (
+    Control,
     Poly,
     Vec,
     control_points,
@@ -126,8 +126,7 @@ class CardinalStep:
     y: Number = column("y(u)", aliases=("y", "py(u)", "p(u)y"), meaning="y of the point P(u)")
 
 
-@dataclass(frozen=True, slots=True)
-class Spline:
+class Spline(NamedTuple):
     """A cardinal table's context: the control points, s, and (segment, u) for every row."""
 
     points: tuple[Vec, ...]

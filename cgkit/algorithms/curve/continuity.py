@@ -40,7 +40,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 from cgkit.algorithms.curve.bernstein import power_form
 from cgkit.algorithms.curve.poly import (
@@ -140,8 +140,7 @@ class JointStep:
                                meaning="μ with Q″ − λ²·P″ = μ·P′ (same curvature vector)")
 
 
-@dataclass(frozen=True, slots=True)
-class Joint:
+class Joint(NamedTuple):
     """A continuity worksheet's context: the two curves and where they meet."""
 
     first: Curve

@@ -35,8 +35,9 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 from fractions import Fraction
+from typing import NamedTuple
 
 from cgkit.algorithms.curve.conventions import BSPLINE_D, level
 from cgkit.algorithms.curve.knots import last_span
@@ -102,8 +103,7 @@ def weight(num: Number, den: Number) -> Number | None:
     return None if den == 0 else normalize(Fraction(num) / den)
 
 
-@dataclass(frozen=True, slots=True)
-class Basis:
+class Basis(NamedTuple):
     """Cox–de Boor's context: knots, n, order d, u, the convention, the levels built so far.
 
     ``levels[k − 1]`` holds N_{0,k}(u), N_{1,k}(u), … as the table's rows
@@ -115,7 +115,7 @@ class Basis:
     order: int
     u: Number
     conv: Convention = HB
-    levels: tuple[tuple[Number, ...], ...] = field(default=())
+    levels: tuple[tuple[Number, ...], ...] = ()
 
     def place(self, k: int) -> tuple[int, int]:
         """Row k's order (1 … d) and basis index i (order k has len(knots) − k values).
@@ -198,7 +198,7 @@ def basis_rows(basis: Basis) -> tuple[Basis, tuple[CoxDeBoorStep, ...]]:
         first = len(rows)
         for _ in range(len(basis.knots) - order):
             rows.append(coxdeboor_step(basis, rows[-1] if rows else None, len(rows), PLAIN))
-        basis = replace(basis, levels=(*basis.levels, tuple(r.value for r in rows[first:])))
+        basis = basis._replace(levels=(*basis.levels, tuple(r.value for r in rows[first:])))
     return basis, tuple(rows)
 
 

@@ -37,7 +37,7 @@ import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 from cgkit.algorithms.curve.bernstein import blend
 from cgkit.algorithms.curve.poly import Poly, Vec, padd, peval, poly_expr, polyline, pscale, shapes
@@ -89,8 +89,7 @@ class HermiteStep:
     y: Number = column("y(t)", aliases=("y", "py(t)", "p(t)y"), meaning="y of the point P(t)")
 
 
-@dataclass(frozen=True, slots=True)
-class Segment:
+class Segment(NamedTuple):
     """A Hermite table's context: the geometry (P₀, P₁, T₀, T₁) and the parameters."""
 
     geometry: tuple[Vec, Vec, Vec, Vec]

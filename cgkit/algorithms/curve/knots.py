@@ -29,15 +29,18 @@ import itertools
 import re
 from collections.abc import Sequence
 from fractions import Fraction
+from typing import Annotated
 
-from cgkit.algorithms.curve.conventions import knot
+from cgkit.algorithms.curve.conventions import BSPLINE_D, knot
+from cgkit.algorithms.curve.conventions import order as order_of
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize, parse_number
-from cgkit.core.kinds import Kind
+from cgkit.core.kinds import POSITIVE, Kind
 from cgkit.core.trace import Column, Table
 
 _STYLE = NumberStyle()
+_FRACTIONS = NumberStyle("fractions")
 Knots = str | tuple[Number, ...]
 """``"uniform"``, ``"open-uniform"`` or the knot values."""
 
@@ -64,6 +67,35 @@ def parse_knots(text: str) -> Knots:
 
 KNOTS = Kind("knots", "uniform|open-uniform|'U0,U1,...'",
              "uniform, open-uniform or non-decreasing knot values 'U0,U1,...'", parse_knots)
+
+
+# The order, its flags and the spans are here, not in bspline.py, so that curve nurbs reads
+# them without importing (and declaring) the B-spline command.
+Spec = Annotated[int | None, POSITIVE]
+"""``--order``, ``--degree`` or ``--d``: a positive integer, or not given."""
+
+
+def order_given(n: int, conv: Convention, given: dict[str, int]) -> int:
+    """The order from exactly one of ``--order``, ``--degree`` or the older ``--d``."""
+    if not given:
+        raise ParamError("--order", f"the order K (or --degree P) with 2 <= K <= {n + 1} for "
+                         f"{n + 1} control points", "nothing")
+    if len(given) > 1:
+        flags = [f"--{name}" for name in given]
+        raise ParamError(flags[1], f"{' or '.join(flags)}, not both", given[flags[1][2:]])
+    (name, value), = given.items()
+    if name == "d":
+        word = "order" if conv[BSPLINE_D] == "order" else "degree"
+        lo, hi = (2, n + 1) if word == "order" else (1, n)
+        if not lo <= value <= hi:
+            raise ParamError("--d", f"the {word} d with {lo} <= d <= {hi} for {n + 1} control "
+                             "points", value)
+        return order_of(conv, value)
+    lo, hi, symbol = (2, n + 1, "K") if name == "order" else (1, n, "P")
+    if not lo <= value <= hi:
+        raise ParamError(f"--{name}", f"the {name} {symbol} with {lo} <= {symbol} <= {hi} for "
+                         f"{n + 1} control points", value)
+    return value if name == "order" else value + 1
 
 
 def _text(v: Number) -> str:
@@ -120,3 +152,14 @@ def knot_table(knots: Sequence[Number], kind: Knots, n: int, d: int) -> Table:
              f"{kind.capitalize()} knot vector") + f" (n = {n}, d = {d}: {n + d + 1} knots)"
     return Table("knots", title, columns,
                  tuple({"j": j, "u": v, "rule": rule(j)} for j, v in enumerate(knots)))
+
+
+def interval(a: Number, b: Number) -> str:
+    """A span as the notes write it, half open: ``[1, 2)``.
+
+    Examples
+    --------
+    >>> interval(0, Fraction(1, 3))
+    '[0, 1/3)'
+    """
+    return f"[{_FRACTIONS.format(a)}, {_FRACTIONS.format(b)})"  # knots as typed: 1/3, not 0.33

@@ -35,16 +35,16 @@ import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 from cgkit.algorithms.curve.bernstein import blend
-from cgkit.algorithms.curve.bezier import Control
 from cgkit.algorithms.curve.cardinal import Params
 from cgkit.algorithms.curve.cardinal import _parameters as parameters
 from cgkit.algorithms.curve.constraints import CARDINAL
 from cgkit.algorithms.curve.conventions import KB_TANGENTS, continuity_sign
 from cgkit.algorithms.curve.hermite import BASIS
 from cgkit.algorithms.curve.poly import (
+    Control,
     Poly,
     Vec,
     control_points,
@@ -92,8 +92,7 @@ class KochanekStep:
 Geometry = tuple[Vec, Vec, Vec, Vec]
 
 
-@dataclass(frozen=True, slots=True)
-class Segments:
+class Segments(NamedTuple):
     """The table's context: each segment's Hermite geometry (P_k, P_k+1, P′(0), P′(1)), rows."""
 
     geometry: dict[int, Geometry]

@@ -42,18 +42,32 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated
+from typing import Annotated, NamedTuple
 
-from cgkit.algorithms.curve.bezier import Control
-from cgkit.algorithms.curve.bspline import Spec, interval
-from cgkit.algorithms.curve.bspline import _order as order_from
 from cgkit.algorithms.curve.constraints import RATIONAL
 from cgkit.algorithms.curve.conventions import BSPLINE_D, BSPLINE_KNOTS
 from cgkit.algorithms.curve.coxdeboor import Basis, basis_polynomials, basis_rows, headings
-from cgkit.algorithms.curve.knots import KNOTS, Knots, knot_table, knot_vector
-from cgkit.algorithms.curve.poly import Poly, Vec, control_points, padd, peval, poly_expr, pscale
+from cgkit.algorithms.curve.knots import (
+    KNOTS,
+    Knots,
+    Spec,
+    interval,
+    knot_table,
+    knot_vector,
+    order_given,
+)
+from cgkit.algorithms.curve.poly import (
+    Control,
+    Poly,
+    Vec,
+    control_points,
+    padd,
+    peval,
+    poly_expr,
+    pscale,
+    weights_for,
+)
 from cgkit.algorithms.curve.poly import shapes as curve_shapes
-from cgkit.algorithms.curve.rational import weights_for
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize
@@ -96,8 +110,7 @@ class NurbsStep:
                        meaning="the rational basis value w_i·N_i,d(u)/D(u)")
 
 
-@dataclass(frozen=True, slots=True)
-class Rational:
+class Rational(NamedTuple):
     """A NURBS table's context: the top Cox–de Boor level at u, the weights and D(u)."""
 
     basis: tuple[Number, ...]
@@ -178,7 +191,7 @@ def nurbs(points: Control, *,
     ws = weights_for(weights, len(pts))
     n = len(pts) - 1
     given = {k: v for k, v in (("order", order), ("degree", degree)) if v is not None}
-    d = order_from(n, convention, given)
+    d = order_given(n, convention, given)
     u_knots = knot_vector(knots, n, d, convention)
     check_length(d * (n + d) + n + 1, max_steps)
     lo, hi = u_knots[d - 1], u_knots[n + 1]

@@ -30,6 +30,7 @@ from typing import Annotated
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize
 from cgkit.core.kinds import EXACT_POINT, listing
+from cgkit.core.params import Arg
 from cgkit.core.trace import Expr
 
 Poly = tuple[Number, ...]
@@ -43,6 +44,12 @@ CONTROL_POINTS = listing(EXACT_POINT, "control-points",
                          lo=2, hi=MAX_POINTS)
 """The control points P0 … Pn of a Bézier curve or a B-spline (the command's data)."""
 ControlPoints = Annotated[tuple[Vec, ...], CONTROL_POINTS]
+
+# Here, not in bezier.py, so that a B-spline or cardinal command need not import (and build the
+# records of) the Bézier commands for the one parameter type they share.
+Control = Annotated[ControlPoints,
+                    Arg("the control points P0 P1 ... Pn, each X,Y", ("--points",))]
+"""The control points as every curve command takes them (``--points`` is the older spelling)."""
 
 
 def trim(c: Sequence[Number]) -> Poly:
@@ -186,6 +193,23 @@ def control_points(points: Sequence[Vec] | None, flag: str, least: int) -> tuple
         got = "nothing" if points is None else f"{len(points)} points"
         raise ParamError(flag, f"{least} to {MAX_POINTS} points X,Y", got)
     return tuple((normalize(Fraction(x)), normalize(Fraction(y))) for x, y in points)
+
+
+def weights_for(given: Sequence[Number] | None, count: int) -> tuple[Number, ...]:
+    """The weights, one positive exact number per control point, else a one-line error.
+
+    Examples
+    --------
+    >>> weights_for((1, 0.5, 1), 3)
+    (1, Fraction(1, 2), 1)
+    """
+    if not given or len(given) != count:
+        got = "nothing" if not given else f"{len(given)} weights"
+        raise ParamError("--weights", f"{count} weights, one per control point", got)
+    for w in given:
+        if not w > 0:
+            raise ParamError("--weights", "positive weights", w)
+    return tuple(normalize(Fraction(w)) for w in given)
 
 
 def polyline(p: tuple[Poly, Poly], lo: Number, hi: Number, pieces: int) -> list[Vec]:

@@ -36,14 +36,20 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
-from dataclasses import dataclass, make_dataclass
+from dataclasses import make_dataclass
 from fractions import Fraction
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 from cgkit.algorithms.curve.bernstein import SUB, bernstein, bernstein_table
-from cgkit.algorithms.curve.bezier import Control
 from cgkit.algorithms.curve.constraints import RATIONAL
-from cgkit.algorithms.curve.poly import Vec, control_points, parameter, shapes
+from cgkit.algorithms.curve.poly import (
+    Control,
+    Vec,
+    control_points,
+    parameter,
+    shapes,
+    weights_for,
+)
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize
 from cgkit.core.kinds import Numbers
@@ -58,23 +64,6 @@ _STYLE = NumberStyle()
 
 def _pt(p: Vec) -> str:
     return f"({_STYLE.format(p[0])}, {_STYLE.format(p[1])})"
-
-
-def weights_for(given: Sequence[Number] | None, count: int) -> tuple[Number, ...]:
-    """The weights, one positive exact number per control point, else a one-line error.
-
-    Examples
-    --------
-    >>> weights_for((1, 0.5, 1), 3)
-    (1, Fraction(1, 2), 1)
-    """
-    if not given or len(given) != count:
-        got = "nothing" if not given else f"{len(given)} weights"
-        raise ParamError("--weights", f"{count} weights, one per control point", got)
-    for w in given:
-        if not w > 0:
-            raise ParamError("--weights", "positive weights", w)
-    return tuple(normalize(Fraction(w)) for w in given)
 
 
 @functools.cache
@@ -102,8 +91,7 @@ def _row_type(n: int) -> Any:
     ], frozen=True, slots=True)
 
 
-@dataclass(frozen=True, slots=True)
-class Weighted:
+class Weighted(NamedTuple):
     """A rational Bézier table's context: control points, weights and parameters."""
 
     points: tuple[Vec, ...]
