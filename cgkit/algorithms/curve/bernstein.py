@@ -30,7 +30,14 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
-from cgkit.algorithms.curve.poly import Poly, Vec, binomial, padd, pmul, poly_expr, pscale, trim
+from cgkit.algorithms.curve.poly import (
+    Poly,
+    Vec,
+    binomial,
+    poly_expr,
+    sum_of_products,
+    trim,
+)
 from cgkit.core.exact import Number, NumberStyle, normalize
 from cgkit.core.trace import Column, Expr, Table
 
@@ -49,7 +56,9 @@ def bernstein(n: int, k: int, t: Number) -> Number:
     [Fraction(8, 27), Fraction(4, 9), Fraction(2, 9), Fraction(1, 27)]
     """
     f = Fraction(t)
-    return normalize(binomial(n, k) * f**k * (1 - f) ** (n - k))
+    # t = p/q: C(n, k)·pᵏ·(q − p)ⁿ⁻ᵏ/qⁿ in integers, reduced once (not a fraction per power).
+    p, q = f.numerator, f.denominator
+    return normalize(Fraction(binomial(n, k) * p**k * (q - p) ** (n - k), q**n))
 
 
 def bernstein_poly(n: int, k: int) -> Poly:
@@ -60,38 +69,21 @@ def bernstein_poly(n: int, k: int) -> Poly:
     >>> bernstein_poly(3, 1)  # 3t − 6t² + 3t³
     (0, 3, -6, 3)
     """
-    out: Poly = (binomial(n, k),)
-    for _ in range(k):
-        out = pmul(out, (0, 1))
-    for _ in range(n - k):
-        out = pmul(out, (1, -1))
-    return trim(out)
+    return trim([_power_coefficient(n, k, p) for p in range(n + 1)])
 
 
-def blend(points: Sequence[Vec], weights: Sequence[Number]) -> Vec:
-    """Σ wₖ·Pₖ: the point a row of blending values gives.
-
-    Examples
-    --------
-    >>> blend(((0, 0), (1, 2), (3, 2), (4, 0)), (Fraction(1, 8), Fraction(3, 8), Fraction(3, 8),
-    ...                                          Fraction(1, 8)))
-    (2, Fraction(3, 2))
-    """
-    return (normalize(sum((Fraction(w) * p[0] for p, w in zip(points, weights, strict=True)),
-                          start=Fraction(0))),
-            normalize(sum((Fraction(w) * p[1] for p, w in zip(points, weights, strict=True)),
-                          start=Fraction(0))))
+def _power_coefficient(n: int, k: int, p: int) -> int:
+    """The coefficient of tᵖ in B_{k,n}(t) = C(n, k)·tᵏ·Σⱼ C(n − k, j)·(−t)ʲ (0 below k)."""
+    return binomial(n, k) * binomial(n - k, p - k) * (-1) ** (p - k) if p >= k else 0
 
 
 def power_form(points: Sequence[Vec]) -> tuple[Poly, Poly]:
     """The curve as (x(t), y(t)) in powers of t: Σ B_{k,n}(t)·Pₖ expanded."""
     n = len(points) - 1
-    xs: Poly = ()
-    ys: Poly = ()
-    for k, (px, py) in enumerate(points):
-        b = bernstein_poly(n, k)
-        xs, ys = padd(xs, pscale(b, px)), padd(ys, pscale(b, py))
-    return xs, ys
+    # The coefficient of tᵖ is Σₖ (that of B_{k,n})·Pₖ: one exact sum per power and axis.
+    powers = [[_power_coefficient(n, k, p) for k in range(n + 1)] for p in range(n + 1)]
+    return (trim([sum_of_products(row, [q[0] for q in points]) for row in powers]),
+            trim([sum_of_products(row, [q[1] for q in points]) for row in powers]))
 
 
 def basis_matrix(n: int) -> tuple[tuple[int, ...], ...]:
@@ -107,10 +99,8 @@ def basis_matrix(n: int) -> tuple[tuple[int, ...], ...]:
     >>> basis_matrix(2)
     ((1, -2, 1), (-2, 2, 0), (1, 0, 0))
     """
-    def entry(p: int, k: int) -> int:
-        return binomial(n, k) * binomial(n - k, p - k) * (-1) ** (p - k) if p >= k else 0
-
-    return tuple(tuple(entry(n - i, k) for k in range(n + 1)) for i in range(n + 1))
+    return tuple(tuple(_power_coefficient(n, k, n - i) for k in range(n + 1))
+                 for i in range(n + 1))
 
 
 def row_times(row: Sequence[Number], matrix: Sequence[Sequence[Number]]) -> tuple[Number, ...]:
@@ -121,8 +111,7 @@ def row_times(row: Sequence[Number], matrix: Sequence[Sequence[Number]]) -> tupl
     >>> row_times((1, 2), ((1, 0), (3, 1)))
     (7, 2)
     """
-    return tuple(normalize(sum((Fraction(r) * m[j] for r, m in zip(row, matrix, strict=True)),
-                               start=Fraction(0))) for j in range(len(matrix[0])))
+    return tuple(sum_of_products(row, [m[j] for m in matrix]) for j in range(len(matrix[0])))
 
 
 def _pair(v: Sequence[Number]) -> Vec:
@@ -212,7 +201,7 @@ def weighted_table(k: int, t: Number, pts: Sequence[Vec], weights: Sequence[Numb
         {"term": f"B{str(j).translate(SUB)},{n}·P{str(j).translate(SUB)}",
          "b": b, "p": p, "w": (normalize(Fraction(p[0]) * b), normalize(Fraction(p[1]) * b))}
         for j, (p, b) in enumerate(zip(pts, weights, strict=True))]
-    rows.append({"term": "C(t) = Σ", "b": normalize(sum(Fraction(b) for b in weights)),
+    rows.append({"term": "C(t) = Σ", "b": sum_of_products(weights, [1] * len(weights)),
                  "p": None, "w": c})
     columns = (Column("term", "term", r"\text{term}", "text"),
                Column("b", "B_{k,n}(t)", "B_{k,n}(t)"),

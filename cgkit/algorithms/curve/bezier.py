@@ -48,11 +48,8 @@ from typing import Annotated, Any, NamedTuple
 
 from cgkit.algorithms.curve.bernstein import (
     SUB,
-    basis_matrix,
     bernstein,
     bernstein_table,
-    blend,
-    coefficients,
     matrix_tables,
     power_form,
     powers_text,
@@ -61,6 +58,7 @@ from cgkit.algorithms.curve.bernstein import (
 from cgkit.algorithms.curve.poly import (
     Control,
     Vec,
+    blend_axis,
     control_points,
     lerp,
     parameter,
@@ -125,8 +123,8 @@ def bezier_step(ctx: Blending, prev: Any, k: int, work: Work) -> Any:
     """
     n, t = len(ctx.points) - 1, ctx.ts[k]
     weights = [work(f"b{j}", functools.partial(bernstein, n, j, t)) for j in range(n + 1)]
-    x = work("x", lambda: blend(ctx.points, weights)[0])
-    y = work("y", lambda: blend(ctx.points, weights)[1])
+    x = work("x", lambda: blend_axis(ctx.points, weights, 0))
+    y = work("y", lambda: blend_axis(ctx.points, weights, 1))
     return _row_type(n)(k, t, *weights, x, y)
 
 
@@ -176,6 +174,7 @@ def bezier(points: Control, *,
     weighted = [weighted_table(s.k, s.t, pts, [getattr(s, f"b{j}") for j in range(n + 1)],
                                (s.x, s.y)) for s in steps]
     matrix, matrix_points = matrix_tables(ts, pts)
+    m_b, m_g = matrix.rows[0]["value"], matrix.rows[2]["value"]  # M_B and M_B·G, worked out once
     notes = ["C(t) = Σₖ B_{k,n}(t)·Pₖ; the blending values of each row add up to 1, so C(t) "
              "lies in the convex hull of the control points.",
              f"C(0) = P₀ = {_pt(pts[0])} and C(1) = Pₙ = {_pt(pts[-1])} (endpoint "
@@ -189,7 +188,7 @@ def bezier(points: Control, *,
                             Expr("{m} − 1", (("m", n + 1),)), note="the degree"),),
         columns=columns(_row_type(n)), steps=steps,
         result={"points": curve_points, "t": list(ts), "degree": n, "pixels": [],
-                "basis_matrix": basis_matrix(n), "coefficients": coefficients(pts),
+                "basis_matrix": m_b, "coefficients": m_g,
                 "matrix_points": [r["point"] for r in matrix_points.rows],
                 "shapes": shapes(pts, polyline(power_form(pts), 0, 1, 24), curve_points,
                                  [f"t = {_text(v)}" for v in ts])},

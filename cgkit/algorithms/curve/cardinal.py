@@ -46,24 +46,24 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Annotated, Any, NamedTuple
 
-from cgkit.algorithms.curve.bernstein import blend
 from cgkit.algorithms.curve.constraints import CARDINAL
 from cgkit.algorithms.curve.poly import (
     Control,
+    Params,
     Poly,
     Vec,
+    blend_axis,
     control_points,
     padd,
-    parameter,
     peval,
     poly_expr,
     pscale,
     shapes,
+    u_parameters,
     vpoly_eval,
 )
-from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize
-from cgkit.core.kinds import Numbers, Real
+from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
@@ -149,8 +149,8 @@ def cardinal_step(ctx: Spline, prev: CardinalStep | None, k: int, work: Work) ->
     four = ctx.points[seg - 1:seg + 3]
     c0, c1, c2, c3 = (work(f"c{i}", functools.partial(peval, b, u))
                       for i, b in enumerate(basis(ctx.s)))
-    x = work("x", lambda: blend(four, (c0, c1, c2, c3))[0])
-    y = work("y", lambda: blend(four, (c0, c1, c2, c3))[1])
+    x = work("x", lambda: blend_axis(four, (c0, c1, c2, c3), 0))
+    y = work("y", lambda: blend_axis(four, (c0, c1, c2, c3), 1))
     return CardinalStep(k, seg, u, c0, c1, c2, c3, x, y)
 
 
@@ -174,16 +174,6 @@ def segment_poly(points: Sequence[Vec], seg: int, s: Number) -> tuple[Poly, Poly
     for b, p in zip(basis(s), points[seg - 1:seg + 3], strict=True):
         xs, ys = padd(xs, pscale(b, p[0])), padd(ys, pscale(b, p[1]))
     return xs, ys
-
-
-def _parameters(u: Sequence[Number] | None) -> tuple[Number, ...]:
-    if not u:
-        raise ParamError("--u", "one or more parameters u from 0 to 1", "nothing")
-    return tuple(parameter(v, "--u") for v in u)
-
-
-Params = Annotated[Numbers, Arg("parameters u from 0 to 1, each worked out on every segment",
-                                ("--at",))]
 
 
 @algorithm("curve", "cardinal", "Cardinal spline",
@@ -250,7 +240,7 @@ def spline_trace(points: Sequence[Vec], tension: Number, u: Sequence[Number] | N
                  max_steps: int, name: str) -> Trace:
     """The cardinal table, tangents, matrix and pieces for tension t (both commands)."""
     pts = control_points(points, "POINTS", 4)
-    us = _parameters(u)
+    us = u_parameters(u)
     t = normalize(Fraction(tension))
     s = normalize((1 - Fraction(t)) / 2)
     segs = range(1, len(pts) - 2)

@@ -39,8 +39,19 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Annotated, Any, NamedTuple
 
-from cgkit.algorithms.curve.bernstein import blend
-from cgkit.algorithms.curve.poly import Poly, Vec, padd, peval, poly_expr, polyline, pscale, shapes
+from cgkit.algorithms.curve.poly import (
+    HERMITE_BASIS,
+    Poly,
+    Vec,
+    blend,
+    blend_axis,
+    padd,
+    peval,
+    poly_expr,
+    polyline,
+    pscale,
+    shapes,
+)
 from cgkit.algorithms.curve.slips import HERMITE
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize
@@ -53,7 +64,7 @@ from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Table, Trace, check_leng
 
 _STYLE = NumberStyle()
 
-BASIS: tuple[Poly, ...] = ((1, 0, -3, 2), (0, 0, 3, -2), (0, 1, -2, 1), (0, 0, -1, 1))
+BASIS = HERMITE_BASIS
 """H₀ … H₃ as coefficients of 1, t, t², t³."""
 
 M_H: tuple[tuple[int, int, int, int], ...] = (
@@ -109,8 +120,8 @@ def hermite_step(ctx: Segment, prev: HermiteStep | None, k: int, work: Work) -> 
     """
     t = ctx.ts[k]
     h0, h1, h2, h3 = (work(f"h{i}", functools.partial(peval, b, t)) for i, b in enumerate(BASIS))
-    x = work("x", lambda: blend(ctx.geometry, (h0, h1, h2, h3))[0])
-    y = work("y", lambda: blend(ctx.geometry, (h0, h1, h2, h3))[1])
+    x = work("x", lambda: blend_axis(ctx.geometry, (h0, h1, h2, h3), 0))
+    y = work("y", lambda: blend_axis(ctx.geometry, (h0, h1, h2, h3), 1))
     return HermiteStep(k, t, h0, h1, h2, h3, x, y)
 
 

@@ -37,22 +37,22 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Annotated, Any, NamedTuple
 
-from cgkit.algorithms.curve.bernstein import blend
-from cgkit.algorithms.curve.cardinal import Params
-from cgkit.algorithms.curve.cardinal import _parameters as parameters
 from cgkit.algorithms.curve.constraints import CARDINAL
 from cgkit.algorithms.curve.conventions import KB_TANGENTS, continuity_sign
-from cgkit.algorithms.curve.hermite import BASIS
 from cgkit.algorithms.curve.poly import (
+    HERMITE_BASIS,
     Control,
+    Params,
     Poly,
     Vec,
+    blend_axis,
     control_points,
     padd,
     peval,
     poly_expr,
     pscale,
     shapes,
+    u_parameters,
     vpoly_eval,
 )
 from cgkit.core.conventions import HB, Convention
@@ -111,9 +111,10 @@ def kochanek_step(ctx: Segments, prev: KochanekStep | None, k: int,
     Fraction(5, 2)
     """
     seg, u = ctx.rows[k]
-    h0, h1, h2, h3 = (work(f"h{i}", functools.partial(peval, b, u)) for i, b in enumerate(BASIS))
-    x = work("x", lambda: blend(ctx.geometry[seg], (h0, h1, h2, h3))[0])
-    y = work("y", lambda: blend(ctx.geometry[seg], (h0, h1, h2, h3))[1])
+    h0, h1, h2, h3 = (work(f"h{i}", functools.partial(peval, b, u))
+                      for i, b in enumerate(HERMITE_BASIS))
+    x = work("x", lambda: blend_axis(ctx.geometry[seg], (h0, h1, h2, h3), 0))
+    y = work("y", lambda: blend_axis(ctx.geometry[seg], (h0, h1, h2, h3), 1))
     return KochanekStep(k, seg, u, h0, h1, h2, h3, x, y)
 
 
@@ -143,7 +144,7 @@ def tangents(points: Sequence[Vec], seg: int, tcb: tuple[Number, Number, Number]
 def _poly(g: Geometry) -> tuple[Poly, Poly]:
     xs: Poly = ()
     ys: Poly = ()
-    for basis, v in zip(BASIS, g, strict=True):
+    for basis, v in zip(HERMITE_BASIS, g, strict=True):
         xs, ys = padd(xs, pscale(basis, v[0])), padd(ys, pscale(basis, v[1]))
     return xs, ys
 
@@ -186,7 +187,7 @@ def kochanek_bartels(points: Control, *, tension: Shape = 0,
     (((Fraction(7, 4), Fraction(1, 2)), (Fraction(7, 4), Fraction(-1, 2))), [(2, Fraction(17, 8))])
     """
     pts = control_points(points, "POINTS", 4)
-    us = parameters(u)
+    us = u_parameters(u)
     tcb = (normalize(Fraction(tension)), normalize(Fraction(continuity)),
            normalize(Fraction(bias)))
     segs = range(1, len(pts) - 2)

@@ -29,7 +29,7 @@ from typing import Annotated
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize
-from cgkit.core.kinds import EXACT_POINT, listing
+from cgkit.core.kinds import EXACT_POINT, Numbers, listing
 from cgkit.core.params import Arg
 from cgkit.core.trace import Expr
 
@@ -51,10 +51,23 @@ Control = Annotated[ControlPoints,
                     Arg("the control points P0 P1 ... Pn, each X,Y", ("--points",))]
 """The control points as every curve command takes them (``--points`` is the older spelling)."""
 
+Params = Annotated[Numbers, Arg("parameters u from 0 to 1, each worked out on every segment",
+                                ("--at",))]
+"""The parameters of the cardinal and Kochanek–Bartels commands (``--at`` the older spelling)."""
+
+HERMITE_BASIS: tuple[Poly, ...] = ((1, 0, -3, 2), (0, 0, 3, -2), (0, 1, -2, 1), (0, 0, -1, 1))
+"""The Hermite blending functions H₀ … H₃ as coefficients of 1, t, t², t³ (here, not in
+hermite.py, as Kochanek–Bartels blends with them too)."""
+
+
+def _q(v: Number) -> int | Fraction:
+    """``v`` as an exact number: an ``int`` or a fraction stays as it is (no new Fraction)."""
+    return v if type(v) is int or type(v) is Fraction else Fraction(v)
+
 
 def trim(c: Sequence[Number]) -> Poly:
     """Coefficients normalised (integral fractions as ``int``), trailing zeros dropped."""
-    out = [normalize(Fraction(x)) for x in c]
+    out = [normalize(_q(x)) for x in c]
     while out and out[-1] == 0:
         out.pop()
     return tuple(out)
@@ -68,17 +81,18 @@ def padd(a: Poly, b: Poly) -> Poly:
 
 def pscale(a: Poly, s: Number) -> Poly:
     """s·a."""
-    return trim([Fraction(x) * Fraction(s) for x in a])
+    f = _q(s)  # integers multiply as integers: a Fraction only where one is needed
+    return trim([_q(x) * f for x in a])
 
 
 def pmul(a: Poly, b: Poly) -> Poly:
     """a·b."""
     if not a or not b:
         return ()
-    out = [Fraction(0)] * (len(a) + len(b) - 1)
+    out: list[int | Fraction] = [0] * (len(a) + len(b) - 1)
     for i, x in enumerate(a):
         for j, y in enumerate(b):
-            out[i + j] += Fraction(x) * Fraction(y)
+            out[i + j] += _q(x) * _q(y)
     return trim(out)
 
 
@@ -88,11 +102,67 @@ def pderiv(a: Poly) -> Poly:
 
 
 def peval(a: Poly, t: Number) -> Number:
-    """a(t) by Horner's rule, exactly."""
-    acc = Fraction(0)
-    for x in reversed(a):
-        acc = acc * Fraction(t) + Fraction(x)
-    return normalize(acc)
+    """a(t) by Horner's rule, exactly.
+
+    With t = p/q and the coefficients over one denominator L, Horner's rule runs in
+    integers, acc ← acc·p + m_j·q^(n−j), and a(t) = acc/(L·qⁿ) is reduced once at the end
+    (the same exact value as Horner's rule in fractions, without a reduction per step).
+
+    Examples
+    --------
+    >>> peval((1, -2, 1), Fraction(1, 3)), peval((Fraction(1, 2), 3), 2), peval((), 5)
+    (Fraction(4, 9), Fraction(13, 2), 0)
+    """
+    if not a:
+        return 0
+    f = _q(t)
+    p, q = f.numerator, f.denominator
+    cs = [_q(x) for x in a]
+    den = math.lcm(*(c.denominator for c in cs))
+    acc, qpow = 0, 1
+    for c in reversed(cs):
+        acc = acc * p + c.numerator * (den // c.denominator) * qpow
+        qpow *= q
+    return normalize(Fraction(acc, den * qpow // q))
+
+
+def sum_of_products(xs: Sequence[Number], ys: Sequence[Number]) -> Number:
+    """Σ xᵢ·yᵢ exactly, over one common denominator: reduced once, not once per term.
+
+    Examples
+    --------
+    >>> sum_of_products((Fraction(1, 8), Fraction(3, 8), Fraction(3, 8), Fraction(1, 8)),
+    ...                 (0, 1, 3, 4))
+    2
+    """
+    num, den = 0, 1
+    for x, y in zip(xs, ys, strict=True):
+        if not ((type(x) is int or type(x) is Fraction) and (type(y) is int
+                                                             or type(y) is Fraction)):
+            # A float (a convention's floating-point value): Fraction arithmetic as before.
+            return normalize(sum((Fraction(a) * b for a, b in zip(xs, ys, strict=True)),
+                                 start=Fraction(0)))
+        td = x.denominator * y.denominator
+        num = num * td + x.numerator * y.numerator * den
+        den *= td
+    return normalize(Fraction(num, den))
+
+
+def blend(points: Sequence[Vec], weights: Sequence[Number]) -> Vec:
+    """Σ wₖ·Pₖ: the point a row of blending values gives.
+
+    Examples
+    --------
+    >>> blend(((0, 0), (1, 2), (3, 2), (4, 0)), (Fraction(1, 8), Fraction(3, 8), Fraction(3, 8),
+    ...                                          Fraction(1, 8)))
+    (2, Fraction(3, 2))
+    """
+    return blend_axis(points, weights, 0), blend_axis(points, weights, 1)
+
+
+def blend_axis(points: Sequence[Vec], weights: Sequence[Number], axis: int) -> Number:
+    """One coordinate (0: x, 1: y) of Σ wₖ·Pₖ, for a row's x and y cells worked out apart."""
+    return sum_of_products(weights, [p[axis] for p in points])
 
 
 def linear(a: Number, b: Number) -> Poly:
@@ -185,6 +255,13 @@ def parameter(t: Number, flag: str, lo: Number = 0, hi: Number = 1) -> Number:
     if not lo <= t <= hi:
         raise ParamError(flag, f"a parameter from {lo} to {hi}", t)
     return normalize(Fraction(t))
+
+
+def u_parameters(u: Sequence[Number] | None) -> tuple[Number, ...]:
+    """``--u``: one or more parameters from 0 to 1, exactly, else a one-line error."""
+    if not u:
+        raise ParamError("--u", "one or more parameters u from 0 to 1", "nothing")
+    return tuple(parameter(v, "--u") for v in u)
 
 
 def control_points(points: Sequence[Vec] | None, flag: str, least: int) -> tuple[Vec, ...]:
