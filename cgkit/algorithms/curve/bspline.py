@@ -41,7 +41,6 @@ from typing import Annotated
 from cgkit.algorithms.curve.conventions import BSPLINE_D, BSPLINE_KNOTS, level
 from cgkit.algorithms.curve.coxdeboor import (
     Basis,
-    basis_polynomials,
     basis_rows,
     coxdeboor_step,
     headings,
@@ -62,6 +61,7 @@ from cgkit.algorithms.curve.poly import (
     Control,
     Poly,
     Vec,
+    between,
     control_points,
     padd,
     poly_expr,
@@ -147,10 +147,11 @@ def bspline(points: Control, *,
     basis, steps = basis_rows(Basis(u_knots, n, k, u, convention))
     top = list(basis.levels[-1])
     point = _point(pts, top, u_knots, n, k, u)
-    pieces, levels = _pieces(u_knots, pts, n, k), _levels(u_knots, k)
+    by_span = _span_levels(u_knots, k)  # each span's recursion, worked once for both tables
+    pieces, levels = _pieces(u_knots, pts, n, k, by_span), _levels(u_knots, k, by_span)
     curve: list[Vec] = []
     for (a, b), _, poly in pieces:
-        curve += [vpoly_eval(poly, Fraction(a) + (Fraction(b) - a) * j / 8) for j in range(9)]
+        curve += [vpoly_eval(poly, between(a, b, j, 8)) for j in range(9)]
     (name, value), = given.items()
     return Trace.of(
         f"B-spline of order {k} (degree {k - 1}) at u = {_text(u)}",
@@ -227,12 +228,13 @@ Piece = tuple[tuple[Number, Number], dict[int, Poly], tuple[Poly, Poly]]
 """A span [u_j, u_j+1) of the domain, the N_{i,d} not zero on it and P(u) there."""
 
 
-def _pieces(knots: Sequence[Number], pts: Sequence[Vec], n: int, d: int) -> list[Piece]:
+def _pieces(knots: Sequence[Number], pts: Sequence[Vec], n: int, d: int,
+            by_span: dict[int, list[dict[int, Poly]]]) -> list[Piece]:
     out: list[Piece] = []
     for j in range(d - 1, n + 1):
         if knots[j] == knots[j + 1]:
             continue
-        basis = basis_polynomials(knots, d, j)
+        basis = by_span[j][-1]  # N_{i,d} on this span (basis_polynomials)
         xs: Poly = ()
         ys: Poly = ()
         for i, poly in basis.items():
@@ -248,10 +250,16 @@ Level = tuple[int, int, int, tuple[Number, Number], Poly]
 """A basis function's piece: its order k, index i, span j, (u_j, u_j+1) and N_{i,k}(u) there."""
 
 
-def _levels(knots: Sequence[Number], d: int) -> list[Level]:
+def _span_levels(knots: Sequence[Number], d: int) -> dict[int, list[dict[int, Poly]]]:
+    """Every level's N_{i,k}(u) on each non-empty span j of the knots (level_polynomials)."""
+    return {j: level_polynomials(knots, d, j) for j in range(len(knots) - 1)
+            if knots[j] != knots[j + 1]}
+
+
+def _levels(knots: Sequence[Number], d: int,
+            by_span: dict[int, list[dict[int, Poly]]]) -> list[Level]:
     """Every N_{i,k}(u), k = 1 … d, on every non-empty span of the knots, where not 0."""
-    spans = [j for j in range(len(knots) - 1) if knots[j] != knots[j + 1]]
-    by_span = {j: level_polynomials(knots, d, j) for j in spans}
+    spans = list(by_span)
     return [(order, i, j, (knots[j], knots[j + 1]), by_span[j][order - 1][i])
             for order in range(1, d + 1)
             for i in range(len(knots) - order) for j in spans if i in by_span[j][order - 1]]

@@ -41,7 +41,7 @@ from typing import NamedTuple
 
 from cgkit.algorithms.curve.conventions import BSPLINE_D, level
 from cgkit.algorithms.curve.knots import last_span
-from cgkit.algorithms.curve.poly import Poly, linear, padd, pmul
+from cgkit.algorithms.curve.poly import Poly, linear, padd, pmul, quotient, sum_of_products
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.exact import Number, normalize
 from cgkit.core.records import column, columns
@@ -100,7 +100,7 @@ def weight(num: Number, den: Number) -> Number | None:
     >>> weight(1, 2), weight(0, 0)
     (Fraction(1, 2), None)
     """
-    return None if den == 0 else normalize(Fraction(num) / den)
+    return None if den == 0 else quotient(num, den)
 
 
 class Basis(NamedTuple):
@@ -182,10 +182,17 @@ value=Fraction(1, 2), note=None)
     left = work("left", lambda: basis.levels[order - 2][i])
     b = work("b", lambda: b_w)
     right = work("right", lambda: basis.levels[order - 2][i + 1])
-    value = work("value", lambda: normalize(Fraction(a or 0) * left + Fraction(b or 0) * right))
+    value = work("value", lambda: _combine(a or 0, left, b or 0, right))
     zero = [name for name, w in (("a", a_w), ("b", b_w)) if w is None]
     note = work("note", lambda: f"0/0 := 0 ({', '.join(zero)})" if zero else None)
     return CoxDeBoorStep(k, lv, index, a, left, b, right, value, note)
+
+
+def _combine(a: Number, left: Number, b: Number, right: Number) -> Number:
+    """a·left + b·right, exactly (one reduction), or as floats when a student's cell is one."""
+    if all(type(v) is int or type(v) is Fraction for v in (a, left, b, right)):
+        return sum_of_products((a, b), (left, right))
+    return normalize(Fraction(a) * left + Fraction(b) * right)
 
 
 def basis_rows(basis: Basis) -> tuple[Basis, tuple[CoxDeBoorStep, ...]]:
@@ -241,11 +248,11 @@ def level_polynomials(knots: Sequence[Number], d: int, span: int) -> list[dict[i
             term: Poly = ()
             den = knots[i + order - 1] - knots[i]
             if den != 0 and below[i]:
-                term = pmul(linear(Fraction(-knots[i]) / den, Fraction(1) / den), below[i])
+                term = pmul(linear(quotient(-knots[i], den), quotient(1, den)), below[i])
             den = knots[i + order] - knots[i + 1]
             if den != 0 and below[i + 1]:
-                term = padd(term, pmul(linear(Fraction(knots[i + order]) / den,
-                                              Fraction(-1) / den), below[i + 1]))
+                term = padd(term, pmul(linear(quotient(knots[i + order], den),
+                                              quotient(-1, den)), below[i + 1]))
             nxt.append(term)
         below = nxt
         levels.append({i: p for i, p in enumerate(below) if p})

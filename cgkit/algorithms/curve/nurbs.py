@@ -60,11 +60,13 @@ from cgkit.algorithms.curve.poly import (
     Control,
     Poly,
     Vec,
+    between,
     control_points,
     padd,
     peval,
     poly_expr,
     pscale,
+    quotient,
     weights_for,
 )
 from cgkit.algorithms.curve.poly import shapes as curve_shapes
@@ -258,9 +260,9 @@ def _samples(pieces: Sequence[Piece]) -> list[Vec]:
     out: list[Vec] = []
     for (a, b), (xs, ys, ds) in pieces:
         for j in range(17):
-            v = Fraction(a) + (Fraction(b) - a) * j / 16
-            den = Fraction(peval(ds, v))
-            out.append((normalize(peval(xs, v) / den), normalize(peval(ys, v) / den)))
+            v = between(a, b, j, 16)
+            den = peval(ds, v)
+            out.append((quotient(peval(xs, v), den), quotient(peval(ys, v), den)))
     return out
 
 

@@ -126,6 +126,32 @@ def peval(a: Poly, t: Number) -> Number:
     return normalize(Fraction(acc, den * qpow // q))
 
 
+def between(a: Number, b: Number, j: int, m: int) -> Fraction:
+    """a + (b − a)·j/m exactly, as one fraction (the j-th of m equal steps from a to b).
+
+    Examples
+    --------
+    >>> between(0, 1, 3, 24), between(Fraction(1, 2), 2, 1, 3)
+    (Fraction(1, 8), Fraction(1, 1))
+    """
+    fa, fb = _q(a), _q(b)
+    an, ad, bn, bd = fa.numerator, fa.denominator, fb.numerator, fb.denominator
+    return Fraction(an * bd * (m - j) + bn * ad * j, ad * bd * m)
+
+
+def quotient(x: Number, y: Number) -> Number:
+    """x/y exactly, as one fraction (a rational curve's X/D).
+
+    Examples
+    --------
+    >>> quotient(3, Fraction(-3, 2)), quotient(Fraction(1, 3), Fraction(2, 3))
+    (-2, Fraction(1, 2))
+    """
+    if (type(x) is int or type(x) is Fraction) and (type(y) is int or type(y) is Fraction):
+        return normalize(Fraction(x.numerator * y.denominator, x.denominator * y.numerator))
+    return normalize(Fraction(x) / y)  # a float (a student's cell): as Fraction division does
+
+
 def sum_of_products(xs: Sequence[Number], ys: Sequence[Number]) -> Number:
     """Σ xᵢ·yᵢ exactly, over one common denominator: reduced once, not once per term.
 
@@ -291,8 +317,7 @@ def weights_for(given: Sequence[Number] | None, count: int) -> tuple[Number, ...
 
 def polyline(p: tuple[Poly, Poly], lo: Number, hi: Number, pieces: int) -> list[Vec]:
     """Points of the curve at ``pieces + 1`` equally spaced parameters (for pictures)."""
-    step = (Fraction(hi) - Fraction(lo)) / pieces
-    return [vpoly_eval(p, Fraction(lo) + i * step) for i in range(pieces + 1)]
+    return [vpoly_eval(p, between(lo, hi, i, pieces)) for i in range(pieces + 1)]
 
 
 def shapes(control: Sequence[Vec], curve: Sequence[Vec], marks: Sequence[Vec],

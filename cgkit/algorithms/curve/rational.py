@@ -48,6 +48,7 @@ from cgkit.algorithms.curve.poly import (
     control_points,
     parameter,
     shapes,
+    sum_of_products,
     weights_for,
 )
 from cgkit.core.errors import ParamError
@@ -100,8 +101,7 @@ class Weighted(NamedTuple):
 
 
 def _sum(values: Sequence[Number], factors: Sequence[Number]) -> Number:
-    return normalize(sum((Fraction(v) * f for v, f in zip(values, factors, strict=True)),
-                         start=Fraction(0)))
+    return sum_of_products(values, factors)
 
 
 def _weighted(w: Number, n: int, j: int, t: Number) -> Number:
