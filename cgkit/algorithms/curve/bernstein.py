@@ -36,6 +36,7 @@ from cgkit.algorithms.curve.poly import (
     binomial,
     poly_expr,
     sum_of_products,
+    times,
     trim,
 )
 from cgkit.core.exact import Number, NumberStyle, normalize
@@ -199,7 +200,7 @@ def weighted_table(k: int, t: Number, pts: Sequence[Vec], weights: Sequence[Numb
     n = str(len(pts) - 1).translate(SUB)
     rows: list[dict[str, Any]] = [
         {"term": f"B{str(j).translate(SUB)},{n}·P{str(j).translate(SUB)}",
-         "b": b, "p": p, "w": (normalize(Fraction(p[0]) * b), normalize(Fraction(p[1]) * b))}
+         "b": b, "p": p, "w": (times(p[0], b), times(p[1], b))}
         for j, (p, b) in enumerate(zip(pts, weights, strict=True))]
     rows.append({"term": "C(t) = Σ", "b": sum_of_products(weights, [1] * len(weights)),
                  "p": None, "w": c})

@@ -117,9 +117,14 @@ def peval(a: Poly, t: Number) -> Number:
         return 0
     f = _q(t)
     p, q = f.numerator, f.denominator
+    acc, qpow = 0, 1
+    if all(type(x) is int for x in a):  # integer coefficients (most curves): L = 1
+        for c in reversed(a):
+            acc = acc * p + c * qpow
+            qpow *= q
+        return acc if q == 1 else normalize(Fraction(acc, qpow // q))
     cs = [_q(x) for x in a]
     den = math.lcm(*(c.denominator for c in cs))
-    acc, qpow = 0, 1
     for c in reversed(cs):
         acc = acc * p + c.numerator * (den // c.denominator) * qpow
         qpow *= q
@@ -137,6 +142,19 @@ def between(a: Number, b: Number, j: int, m: int) -> Fraction:
     fa, fb = _q(a), _q(b)
     an, ad, bn, bd = fa.numerator, fa.denominator, fb.numerator, fb.denominator
     return Fraction(an * bd * (m - j) + bn * ad * j, ad * bd * m)
+
+
+def times(a: Number, b: Number) -> Number:
+    """a·b exactly, as one fraction (two integers multiply as integers).
+
+    Examples
+    --------
+    >>> times(3, 4), times(2, Fraction(3, 8)), times(Fraction(2, 3), Fraction(3, 2))
+    (12, Fraction(3, 4), 1)
+    """
+    if (type(a) is int or type(a) is Fraction) and (type(b) is int or type(b) is Fraction):
+        return normalize(Fraction(a.numerator * b.numerator, a.denominator * b.denominator))
+    return normalize(Fraction(a) * b)  # a float (a student's cell): as Fraction's product does
 
 
 def quotient(x: Number, y: Number) -> Number:
@@ -239,7 +257,7 @@ def vadd(v: Vec, w: Vec) -> Vec:
 
 def vscale(v: Vec, s: Number) -> Vec:
     """s·v."""
-    return normalize(Fraction(v[0]) * s), normalize(Fraction(v[1]) * s)
+    return times(v[0], s), times(v[1], s)
 
 
 def vsum(vs: Sequence[Vec]) -> Vec:
