@@ -234,7 +234,7 @@ def poly_expr(c: Poly, var: str = "t") -> Expr:
             continue
         sign = "−" if x < 0 else "+"
         lead = ("−" if x < 0 else "") if not parts else f" {sign} "
-        size = normalize(abs(Fraction(x)))
+        size = normalize(abs(_q(x)))  # no new Fraction for an integer coefficient
         key = f"c{power}"
         name = "" if power == 0 else var if power == 1 else f"{var}^{power}"
         if size == 1 and power > 0:
