@@ -60,13 +60,11 @@ from cgkit.algorithms.curve.poly import (
     Control,
     Poly,
     Vec,
-    between,
     control_points,
+    horner,
     padd,
-    peval,
     poly_expr,
     pscale,
-    quotient,
     weights_for,
 )
 from cgkit.algorithms.curve.poly import shapes as curve_shapes
@@ -259,10 +257,15 @@ def _samples(pieces: Sequence[Piece]) -> list[Vec]:
     """Seventeen points of each span, X/D and Y/D (for the picture: a circle looks round)."""
     out: list[Vec] = []
     for (a, b), (xs, ys, ds) in pieces:
+        fa, fb = Fraction(a), Fraction(b)
         for j in range(17):
-            v = between(a, b, j, 16)
-            den = peval(ds, v)
-            out.append((quotient(peval(xs, v), den), quotient(peval(ys, v), den)))
+            # u = a + (b − a)·j/16 = p/q; X(u)/D(u) from the integer ratios, reduced once.
+            p = fa.numerator * fb.denominator * (16 - j) + fb.numerator * fa.denominator * j
+            q = fa.denominator * fb.denominator * 16
+            (dn, dd), (xn, xd), (yn, yd) = (horner(ds, p, q), horner(xs, p, q),
+                                            horner(ys, p, q))
+            out.append((normalize(Fraction(xn * dd, xd * dn)),
+                        normalize(Fraction(yn * dd, yd * dn))))
     return out
 
 

@@ -117,18 +117,33 @@ def peval(a: Poly, t: Number) -> Number:
         return 0
     f = _q(t)
     p, q = f.numerator, f.denominator
-    acc, qpow = 0, 1
-    if all(type(x) is int for x in a):  # integer coefficients (most curves): L = 1
-        for c in reversed(a):
+    ints = [x for x in a if type(x) is int]
+    if len(ints) == len(a):  # integer coefficients (most curves): L = 1
+        acc, qpow = 0, 1
+        for c in reversed(ints):
             acc = acc * p + c * qpow
             qpow *= q
         return acc if q == 1 else normalize(Fraction(acc, qpow // q))
+    return normalize(Fraction(*horner(a, p, q)))
+
+
+def horner(a: Poly, p: int, q: int) -> tuple[int, int]:
+    """a(p/q) as an integer ratio (numerator, denominator), not reduced (p/q need not be).
+
+    Examples
+    --------
+    >>> horner((1, Fraction(1, 2)), 2, 4)  # 1 + (1/2)·(1/2) = 5/4
+    (10, 8)
+    """
+    if not a:
+        return 0, 1
     cs = [_q(x) for x in a]
     den = math.lcm(*(c.denominator for c in cs))
+    acc, qpow = 0, 1
     for c in reversed(cs):
         acc = acc * p + c.numerator * (den // c.denominator) * qpow
         qpow *= q
-    return normalize(Fraction(acc, den * qpow // q))
+    return acc, den * qpow // q
 
 
 def between(a: Number, b: Number, j: int, m: int) -> Fraction:
@@ -234,7 +249,8 @@ def poly_expr(c: Poly, var: str = "t") -> Expr:
             continue
         sign = "−" if x < 0 else "+"
         lead = ("−" if x < 0 else "") if not parts else f" {sign} "
-        size = normalize(abs(_q(x)))  # no new Fraction for an integer coefficient
+        exact = _q(x)  # no new Fraction for an integer coefficient
+        size = normalize(-exact if exact < 0 else exact)
         key = f"c{power}"
         name = "" if power == 0 else var if power == 1 else f"{var}^{power}"
         if size == 1 and power > 0:
