@@ -29,7 +29,8 @@ from typing import Annotated
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize
-from cgkit.core.kinds import EXACT_POINT, listing
+from cgkit.core.kinds import EXACT_POINT, Numbers, listing
+from cgkit.core.params import Arg
 from cgkit.core.trace import Expr
 
 Poly = tuple[Number, ...]
@@ -44,10 +45,29 @@ CONTROL_POINTS = listing(EXACT_POINT, "control-points",
 """The control points P0 … Pn of a Bézier curve or a B-spline (the command's data)."""
 ControlPoints = Annotated[tuple[Vec, ...], CONTROL_POINTS]
 
+# Here, not in bezier.py, so that a B-spline or cardinal command need not import (and build the
+# records of) the Bézier commands for the one parameter type they share.
+Control = Annotated[ControlPoints,
+                    Arg("the control points P0 P1 ... Pn, each X,Y", ("--points",))]
+"""The control points as every curve command takes them (``--points`` is the older spelling)."""
+
+Params = Annotated[Numbers, Arg("parameters u from 0 to 1, each worked out on every segment",
+                                ("--at",))]
+"""The parameters of the cardinal and Kochanek–Bartels commands (``--at`` the older spelling)."""
+
+HERMITE_BASIS: tuple[Poly, ...] = ((1, 0, -3, 2), (0, 0, 3, -2), (0, 1, -2, 1), (0, 0, -1, 1))
+"""The Hermite blending functions H₀ … H₃ as coefficients of 1, t, t², t³ (here, not in
+hermite.py, as Kochanek–Bartels blends with them too)."""
+
+
+def _q(v: Number) -> int | Fraction:
+    """``v`` as an exact number: an ``int`` or a fraction stays as it is (no new Fraction)."""
+    return v if type(v) is int or type(v) is Fraction else Fraction(v)
+
 
 def trim(c: Sequence[Number]) -> Poly:
     """Coefficients normalised (integral fractions as ``int``), trailing zeros dropped."""
-    out = [normalize(Fraction(x)) for x in c]
+    out = [normalize(_q(x)) for x in c]
     while out and out[-1] == 0:
         out.pop()
     return tuple(out)
@@ -61,17 +81,18 @@ def padd(a: Poly, b: Poly) -> Poly:
 
 def pscale(a: Poly, s: Number) -> Poly:
     """s·a."""
-    return trim([Fraction(x) * Fraction(s) for x in a])
+    f = _q(s)  # integers multiply as integers: a Fraction only where one is needed
+    return trim([_q(x) * f for x in a])
 
 
 def pmul(a: Poly, b: Poly) -> Poly:
     """a·b."""
     if not a or not b:
         return ()
-    out = [Fraction(0)] * (len(a) + len(b) - 1)
+    out: list[int | Fraction] = [0] * (len(a) + len(b) - 1)
     for i, x in enumerate(a):
         for j, y in enumerate(b):
-            out[i + j] += Fraction(x) * Fraction(y)
+            out[i + j] += _q(x) * _q(y)
     return trim(out)
 
 
@@ -81,11 +102,126 @@ def pderiv(a: Poly) -> Poly:
 
 
 def peval(a: Poly, t: Number) -> Number:
-    """a(t) by Horner's rule, exactly."""
-    acc = Fraction(0)
-    for x in reversed(a):
-        acc = acc * Fraction(t) + Fraction(x)
-    return normalize(acc)
+    """a(t) by Horner's rule, exactly.
+
+    With t = p/q and the coefficients over one denominator L, Horner's rule runs in
+    integers, acc ← acc·p + m_j·q^(n−j), and a(t) = acc/(L·qⁿ) is reduced once at the end
+    (the same exact value as Horner's rule in fractions, without a reduction per step).
+
+    Examples
+    --------
+    >>> peval((1, -2, 1), Fraction(1, 3)), peval((Fraction(1, 2), 3), 2), peval((), 5)
+    (Fraction(4, 9), Fraction(13, 2), 0)
+    """
+    if not a:
+        return 0
+    f = _q(t)
+    p, q = f.numerator, f.denominator
+    ints = [x for x in a if type(x) is int]
+    if len(ints) == len(a):  # integer coefficients (most curves): L = 1
+        acc, qpow = 0, 1
+        for c in reversed(ints):
+            acc = acc * p + c * qpow
+            qpow *= q
+        return acc if q == 1 else normalize(Fraction(acc, qpow // q))
+    return normalize(Fraction(*horner(a, p, q)))
+
+
+def horner(a: Poly, p: int, q: int) -> tuple[int, int]:
+    """a(p/q) as an integer ratio (numerator, denominator), not reduced (p/q need not be).
+
+    Examples
+    --------
+    >>> horner((1, Fraction(1, 2)), 2, 4)  # 1 + (1/2)·(1/2) = 5/4
+    (10, 8)
+    """
+    if not a:
+        return 0, 1
+    cs = [_q(x) for x in a]
+    den = math.lcm(*(c.denominator for c in cs))
+    acc, qpow = 0, 1
+    for c in reversed(cs):
+        acc = acc * p + c.numerator * (den // c.denominator) * qpow
+        qpow *= q
+    return acc, den * qpow // q
+
+
+def between(a: Number, b: Number, j: int, m: int) -> Fraction:
+    """a + (b − a)·j/m exactly, as one fraction (the j-th of m equal steps from a to b).
+
+    Examples
+    --------
+    >>> between(0, 1, 3, 24), between(Fraction(1, 2), 2, 1, 3)
+    (Fraction(1, 8), Fraction(1, 1))
+    """
+    fa, fb = _q(a), _q(b)
+    an, ad, bn, bd = fa.numerator, fa.denominator, fb.numerator, fb.denominator
+    return Fraction(an * bd * (m - j) + bn * ad * j, ad * bd * m)
+
+
+def times(a: Number, b: Number) -> Number:
+    """a·b exactly, as one fraction (two integers multiply as integers).
+
+    Examples
+    --------
+    >>> times(3, 4), times(2, Fraction(3, 8)), times(Fraction(2, 3), Fraction(3, 2))
+    (12, Fraction(3, 4), 1)
+    """
+    if (type(a) is int or type(a) is Fraction) and (type(b) is int or type(b) is Fraction):
+        return normalize(Fraction(a.numerator * b.numerator, a.denominator * b.denominator))
+    return normalize(Fraction(a) * b)  # a float (a student's cell): as Fraction's product does
+
+
+def quotient(x: Number, y: Number) -> Number:
+    """x/y exactly, as one fraction (a rational curve's X/D).
+
+    Examples
+    --------
+    >>> quotient(3, Fraction(-3, 2)), quotient(Fraction(1, 3), Fraction(2, 3))
+    (-2, Fraction(1, 2))
+    """
+    if (type(x) is int or type(x) is Fraction) and (type(y) is int or type(y) is Fraction):
+        return normalize(Fraction(x.numerator * y.denominator, x.denominator * y.numerator))
+    return normalize(Fraction(x) / y)  # a float (a student's cell): as Fraction division does
+
+
+def sum_of_products(xs: Sequence[Number], ys: Sequence[Number]) -> Number:
+    """Σ xᵢ·yᵢ exactly, over one common denominator: reduced once, not once per term.
+
+    Examples
+    --------
+    >>> sum_of_products((Fraction(1, 8), Fraction(3, 8), Fraction(3, 8), Fraction(1, 8)),
+    ...                 (0, 1, 3, 4))
+    2
+    """
+    num, den = 0, 1
+    for x, y in zip(xs, ys, strict=True):
+        if not ((type(x) is int or type(x) is Fraction) and (type(y) is int
+                                                             or type(y) is Fraction)):
+            # A float (a convention's floating-point value): Fraction arithmetic as before.
+            return normalize(sum((Fraction(a) * b for a, b in zip(xs, ys, strict=True)),
+                                 start=Fraction(0)))
+        td = x.denominator * y.denominator
+        num = num * td + x.numerator * y.numerator * den
+        den *= td
+    return normalize(Fraction(num, den))
+
+
+def blend(points: Sequence[Vec], weights: Sequence[Number]) -> Vec:
+    """Σ wₖ·Pₖ: the point a row of blending values gives.
+
+    Examples
+    --------
+    >>> blend(((0, 0), (1, 2), (3, 2), (4, 0)), (Fraction(1, 8), Fraction(3, 8), Fraction(3, 8),
+    ...                                          Fraction(1, 8)))
+    (2, Fraction(3, 2))
+    """
+    return blend_axis(points, weights, 0), blend_axis(points, weights, 1)
+
+
+def blend_axis(points: Sequence[Vec], weights: Sequence[Number], axis: int) -> Number:
+    """One coordinate (0: x, 1: y) of Σ wₖ·Pₖ, for a row's x and y cells worked out apart."""
+    return sum_of_products(weights, [p[axis] for p in points])
 
 
 def linear(a: Number, b: Number) -> Poly:
@@ -113,7 +249,8 @@ def poly_expr(c: Poly, var: str = "t") -> Expr:
             continue
         sign = "−" if x < 0 else "+"
         lead = ("−" if x < 0 else "") if not parts else f" {sign} "
-        size = normalize(abs(Fraction(x)))
+        exact = _q(x)  # no new Fraction for an integer coefficient
+        size = normalize(-exact if exact < 0 else exact)
         key = f"c{power}"
         name = "" if power == 0 else var if power == 1 else f"{var}^{power}"
         if size == 1 and power > 0:
@@ -136,7 +273,7 @@ def vadd(v: Vec, w: Vec) -> Vec:
 
 def vscale(v: Vec, s: Number) -> Vec:
     """s·v."""
-    return normalize(Fraction(v[0]) * s), normalize(Fraction(v[1]) * s)
+    return times(v[0], s), times(v[1], s)
 
 
 def vsum(vs: Sequence[Vec]) -> Vec:
@@ -180,6 +317,13 @@ def parameter(t: Number, flag: str, lo: Number = 0, hi: Number = 1) -> Number:
     return normalize(Fraction(t))
 
 
+def u_parameters(u: Sequence[Number] | None) -> tuple[Number, ...]:
+    """``--u``: one or more parameters from 0 to 1, exactly, else a one-line error."""
+    if not u:
+        raise ParamError("--u", "one or more parameters u from 0 to 1", "nothing")
+    return tuple(parameter(v, "--u") for v in u)
+
+
 def control_points(points: Sequence[Vec] | None, flag: str, least: int) -> tuple[Vec, ...]:
     """The control points, at least ``least`` and at most :data:`MAX_POINTS` of them."""
     if points is None or not least <= len(points) <= MAX_POINTS:
@@ -188,10 +332,26 @@ def control_points(points: Sequence[Vec] | None, flag: str, least: int) -> tuple
     return tuple((normalize(Fraction(x)), normalize(Fraction(y))) for x, y in points)
 
 
+def weights_for(given: Sequence[Number] | None, count: int) -> tuple[Number, ...]:
+    """The weights, one positive exact number per control point, else a one-line error.
+
+    Examples
+    --------
+    >>> weights_for((1, 0.5, 1), 3)
+    (1, Fraction(1, 2), 1)
+    """
+    if not given or len(given) != count:
+        got = "nothing" if not given else f"{len(given)} weights"
+        raise ParamError("--weights", f"{count} weights, one per control point", got)
+    for w in given:
+        if not w > 0:
+            raise ParamError("--weights", "positive weights", w)
+    return tuple(normalize(Fraction(w)) for w in given)
+
+
 def polyline(p: tuple[Poly, Poly], lo: Number, hi: Number, pieces: int) -> list[Vec]:
     """Points of the curve at ``pieces + 1`` equally spaced parameters (for pictures)."""
-    step = (Fraction(hi) - Fraction(lo)) / pieces
-    return [vpoly_eval(p, Fraction(lo) + i * step) for i in range(pieces + 1)]
+    return [vpoly_eval(p, between(lo, hi, i, pieces)) for i in range(pieces + 1)]
 
 
 def shapes(control: Sequence[Vec], curve: Sequence[Vec], marks: Sequence[Vec],
