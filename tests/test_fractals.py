@@ -18,7 +18,15 @@ from cgkit.algorithms.fractal.common import exact_enough
 from cgkit.algorithms.fractal.dimension import dimension
 from cgkit.algorithms.fractal.escape import escape_time, julia, mandelbrot, orbit
 from cgkit.algorithms.fractal.hilbert import DRAWN, d2xy, hilbert
-from cgkit.algorithms.fractal.ifs import CUMULATIVE, FERN, chaos_game, choose, ifs, park_miller
+from cgkit.algorithms.fractal.ifs import (
+    CUMULATIVE,
+    FERN,
+    PLOT_POINTS,
+    chaos_game,
+    choose,
+    ifs,
+    park_miller,
+)
 from cgkit.algorithms.fractal.koch import koch, koch_vertices
 from cgkit.algorithms.fractal.lattice import STEPS, area2
 from cgkit.algorithms.fractal.sierpinski import sierpinski, sierpinski_triangles
@@ -189,6 +197,22 @@ def test_chaos_game_exact_rows_agree_with_floats_and_are_reproducible(seed: int,
                                                                            abs_tol=1e-9)
         if not isinstance(s.x, float):
             assert exact_enough(s.x, s.y)
+
+
+@given(seed=st.integers(1, 2**31 - 2),
+       start=st.tuples(st.fractions(-3, 3, max_denominator=8), st.fractions(-3, 3,
+                                                                            max_denominator=8)))
+@settings(max_examples=25)
+def test_picture_pixels_are_the_chaos_game_by_the_rows_own_steps(
+        seed: int, start: tuple[Fraction, Fraction]) -> None:
+    # The picture's faster loop against the plain one: park_miller, choose and the map's
+    # own float image, rounded to the nearest pixel at 5 per unit.
+    x, y = float(start[0]), float(start[1])
+    plain = [(math.floor(5 * x + 0.5), math.floor(5 * y + 0.5))]
+    for r, _ in zip(park_miller(seed), range(PLOT_POINTS - 1), strict=False):
+        x, y = choose(r)[1](x, y)
+        plain.append((math.floor(5 * x + 0.5), math.floor(5 * y + 0.5)))
+    assert ifs(iterations=0, seed=seed, start=start).pixels == list(dict.fromkeys(plain))
 
 
 # -- escape time --------------------------------------------------------------------------

@@ -36,10 +36,11 @@ from __future__ import annotations
 
 import itertools
 import math
+from bisect import bisect_right
 from collections.abc import Iterator
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated
+from typing import Annotated, NamedTuple
 
 from cgkit.algorithms.fractal.common import MAX_PLACES, check_iterations, exact_enough
 from cgkit.algorithms.fractal.slips import IFS
@@ -62,8 +63,9 @@ _F = Fraction
 _STYLE = NumberStyle()
 
 
-@dataclass(frozen=True, slots=True)
-class AffineMap:
+# Maps and the context are NamedTuples, not dataclasses: a frozen dataclass costs about
+# fourteen times as much to create at import, and the command's cold start pays it.
+class AffineMap(NamedTuple):
     """f(x, y) = (a x + b y + e, c x + d y + f), chosen with probability p."""
 
     name: str
@@ -119,8 +121,7 @@ class IFSStep:
     y: Number = column("y_k", aliases=("y", "yk"), meaning="y of the map's image of the point")
 
 
-@dataclass(frozen=True, slots=True)
-class ChaosStart:
+class ChaosStart(NamedTuple):
     """The chaos game's context: the start point (x₀, y₀) and the seed r₀."""
 
     start: tuple[Number, Number]
@@ -218,14 +219,33 @@ def _maps_table() -> Table:
 
 
 def _pixels(start: tuple[Number, Number], seed: int) -> list[tuple[int, int]]:
-    """The first PLOT_POINTS points in floats, as frame-buffer pixels (the picture only)."""
-    x: Number = float(start[0])
-    y: Number = float(start[1])
-    out = [(math.floor(PIXELS_PER_UNIT * x + 0.5), math.floor(PIXELS_PER_UNIT * y + 0.5))]
-    for r, _ in zip(park_miller(seed), range(PLOT_POINTS - 1), strict=False):
-        x, y = choose(r)[1](x, y)
-        out.append((math.floor(PIXELS_PER_UNIT * x + 0.5),
-                    math.floor(PIXELS_PER_UNIT * y + 0.5)))
+    """The first PLOT_POINTS points in floats, as frame-buffer pixels (the picture only).
+
+    The rows' generator, draw and maps, in the floats ``AffineMap.__call__``
+    gives float input, with less work per point since there are 2000 of
+    them: each coefficient is converted once; the map is found by comparing
+    r_k with the bands' edges, since d_k < top exactly when r_k < ⌈top·m/100⌉
+    (no percentile divided out); and r_k is kept in a float, exactly, since
+    16807·r < 2⁴⁶ < 2⁵³ and a float's remainder is exact (a two-digit int's
+    is several times dearer).
+
+    Examples
+    --------
+    >>> _pixels((0, 0), 1)[:4]
+    [(0, 0), (0, 8), (0, 15), (1, 21)]
+    """
+    coefficients = [(float(m.a), float(m.b), float(m.e), float(m.c), float(m.d), float(m.f))
+                    for m in FERN]
+    edges = [float(-(-top * MODULUS // 100)) for top in CUMULATIVE]  # ⌈top·m/100⌉
+    floor, scale = math.floor, float(PIXELS_PER_UNIT)  # 5.0·x is 5·x, without converting 5
+    x, y = float(start[0]), float(start[1])
+    out = [(floor(scale * x + 0.5), floor(scale * y + 0.5))]
+    r, multiplier, modulus = float(seed), float(MULTIPLIER), float(MODULUS)
+    for _ in range(PLOT_POINTS - 1):
+        r = multiplier * r % modulus  # park_miller's step: a generator costs more to resume
+        a, b, e, c, d, f = coefficients[bisect_right(edges, r)]
+        x, y = a * x + b * y + e, c * x + d * y + f
+        out.append((floor(scale * x + 0.5), floor(scale * y + 0.5)))
     return list(dict.fromkeys(out))
 
 
