@@ -1,4 +1,8 @@
-"""What the polygon clippers' rows draw: the ``marks`` of their pictures and animations.
+"""What the polygon clippers share: the polygon they clip, the window as their titles write
+it, and what their rows draw, the ``marks`` of their pictures and animations.
+
+Weiler–Atherton takes the first two from here rather than from Sutherland–Hodgman's module,
+which would create that algorithm's records too (a command's cold start pays for them).
 
 Sutherland–Hodgman: during a pass, the window boundary it clips against
 and the vertex list entering it; in each row, the edge V₁V₂ tested and the
@@ -11,12 +15,24 @@ polygons (``shapes``) appear with the last row.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Annotated, Any
 
 from cgkit.core.exact import Number
-from cgkit.maths.polygons import Point, text
+from cgkit.core.kinds import Polygon as PolygonKind
+from cgkit.core.params import Arg
+from cgkit.maths.polygons import Point, number_text, text
 
 Window = tuple[Number, Number, Number, Number]
+
+SubjectPolygon = Annotated[PolygonKind, Arg("the polygon's vertices in order, 'X,Y X,Y X,Y ...'",
+                                            ("--polygon",))]
+"""The polygon clipped (``POLYGON``, or ``--polygon``)."""
+
+
+def window_text(window: Window) -> str:
+    """``[0, 10] × [0, 10]``."""
+    x0, y0, x1, y1 = (number_text(v) for v in window)
+    return f"[{x0}, {x1}] × [{y0}, {y1}]"
 
 Pass = tuple[Any, Sequence[Point], int, int]
 """A Sutherland–Hodgman pass: its boundary (with ``axis`` and ``value``: the line

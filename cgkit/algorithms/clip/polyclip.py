@@ -54,11 +54,17 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Annotated
 
-from cgkit.algorithms.clip.clipmarks import Pass, named_shapes, sh_marks
+from cgkit.algorithms.clip.clipmarks import (
+    Pass,
+    SubjectPolygon,
+    Window,
+    named_shapes,
+    sh_marks,
+    window_text,
+)
 from cgkit.algorithms.clip.conventions import SH_EDGES, SH_INSIDE
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.exact import Number
-from cgkit.core.kinds import Polygon as PolygonKind
 from cgkit.core.kinds import Window as WindowKind
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -66,8 +72,6 @@ from cgkit.core.registry import ANIMATED, FIGURE, algorithm
 from cgkit.core.steps import PLAIN, Work
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Expr, Table, Trace, check_length, step_fields
 from cgkit.maths.polygons import Point, area, number_text, point, signed_area, text
-
-Window = tuple[Number, Number, Number, Number]
 
 CASES = {(True, True): "in → in", (True, False): "in → out",
          (False, False): "out → out", (False, True): "out → in"}
@@ -134,12 +138,6 @@ def window_corners(window: Window) -> list[Point]:
     """The window as a polygon, counter-clockwise from (xmin, ymin)."""
     xmin, ymin, xmax, ymax = window
     return [(xmin, ymin), (xmax, ymin), (xmax, ymax), (xmin, ymax)]
-
-
-def window_text(window: Window) -> str:
-    """``[0, 10] × [0, 10]``."""
-    x0, y0, x1, y1 = (number_text(v) for v in window)
-    return f"[{x0}, {x1}] × [{y0}, {y1}]"
 
 
 @dataclass(frozen=True, slots=True)
@@ -295,8 +293,6 @@ def _result(vertices: list[Point], notes: list[str]) -> list[list[Point]]:
     return []
 
 
-SubjectPolygon = Annotated[PolygonKind, Arg("the polygon's vertices in order, 'X,Y X,Y X,Y ...'",
-                                            ("--polygon",))]
 ClipWindow = Annotated[WindowKind, Arg("the clip window XMIN,YMIN,XMAX,YMAX")]
 
 

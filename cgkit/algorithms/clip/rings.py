@@ -8,8 +8,8 @@ declares the algorithm and writes its tables.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from fractions import Fraction
+from typing import NamedTuple
 
 from cgkit.core.errors import ParamError
 from cgkit.maths.polygons import (
@@ -25,8 +25,11 @@ from cgkit.maths.polygons import (
 )
 
 
-@dataclass(frozen=True, slots=True)
-class Entry:
+# Neither record is a dataclass, which costs a command's cold start about 4 M instructions
+# to create at import (a NamedTuple or a plain class a small part of that).  An entry is a
+# value (a NamedTuple); a ring is a working record the walk marks as it goes and tells
+# apart by identity (a plain class).
+class Entry(NamedTuple):
     """A point of a clockwise boundary list: a vertex or an inserted node."""
 
     name: str
@@ -34,15 +37,22 @@ class Entry:
     node: bool
 
 
-@dataclass
 class Ring:
     """One boundary as a clockwise list, which pieces (entry i → i + 1) are kept, and which
     were walked."""
 
-    title: str
-    entries: list[Entry]
-    kept: list[bool]
-    walked: list[bool]
+    __slots__ = ("entries", "kept", "title", "walked")
+
+    def __init__(self, title: str, entries: list[Entry], kept: list[bool],
+                 walked: list[bool]) -> None:
+        self.title = title
+        self.entries = entries
+        self.kept = kept
+        self.walked = walked
+
+    def __repr__(self) -> str:
+        return (f"Ring(title={self.title!r}, entries={self.entries!r}, kept={self.kept!r}, "
+                f"walked={self.walked!r})")
 
     def index(self, p: Point) -> int | None:
         """Position of point ``p`` in the list (a node is in both lists)."""

@@ -65,11 +65,16 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Annotated
+from typing import Annotated, NamedTuple
 
 from cgkit.algorithms.clip import rings
-from cgkit.algorithms.clip.clipmarks import named_shapes, wa_marks
-from cgkit.algorithms.clip.polyclip import SubjectPolygon, Window, window_text
+from cgkit.algorithms.clip.clipmarks import (
+    SubjectPolygon,
+    Window,
+    named_shapes,
+    wa_marks,
+    window_text,
+)
 from cgkit.algorithms.clip.rings import Ring
 from cgkit.core.errors import ParamError
 from cgkit.core.kinds import POLYGON, WINDOW
@@ -77,7 +82,7 @@ from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
-from cgkit.core.trace import DEFAULT_MAX_STEPS, Table, Trace, check_length, step_fields
+from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Table, Trace, check_length
 from cgkit.maths.polygons import Point, area, on_segment, point, signed_area
 
 
@@ -99,8 +104,7 @@ class WalkStep:
                          meaning="the boundary walked next (or close at the start)")
 
 
-@dataclass(frozen=True, slots=True)
-class Walk:
+class Walk(NamedTuple):  # not a dataclass: cheaper to create at import (cold start)
     """Weiler–Atherton's context: the walk worked out (each row's name and the boundary
     followed from it), every name's point and every point's kind."""
 
@@ -129,24 +133,19 @@ def weiler_atherton_step(ctx: Walk, prev: WalkStep | None, k: int, work: Work) -
     return WalkStep(k, polygon, at, where, kind, follow)
 
 
-@dataclass(frozen=True, slots=True)
-class Listed:
-    """A row of a boundary list or an output polygon: a name and its point."""
+# The intersection table's and the lists' columns, written out: records with column(...)
+# fields would be dataclasses, each about 4 M instructions to create at import (the cold
+# start pays for them), for tables that are built once, from dicts.
+LISTED = (Column("name", "name", r"\text{name}", "text", aliases=("vertex", "at", "#")),
+          Column("point", "point", r"\text{point}", "point", aliases=("(x,y)", "xy")))
+"""The columns of a boundary list or an output polygon: a name and its point."""
 
-    name: str = column("name", r"\text{name}", kind="text", aliases=("vertex", "at", "#"))
-    point: Point = column("point", r"\text{point}", kind="point", aliases=("(x,y)", "xy"))
-
-
-@dataclass(frozen=True, slots=True)
-class Node:
-    """A row of the intersection table: a node, its role and the edges it lies on."""
-
-    name: str = column("name", r"\text{name}", kind="text")
-    point: Point = column("point", r"\text{point}", kind="point")
-    type: str = column("entering/leaving", r"\text{type}", kind="text",
-                       aliases=("type", "kind"))
-    polygon_edge: str = column("polygon edge", r"\text{polygon edge}", kind="text")
-    clip_edge: str = column("clip edge", r"\text{clip edge}", kind="text")
+NODES = (Column("name", "name", r"\text{name}", "text"),
+         Column("point", "point", r"\text{point}", "point"),
+         Column("type", "entering/leaving", r"\text{type}", "text", aliases=("type", "kind")),
+         Column("polygon_edge", "polygon edge", r"\text{polygon edge}", "text"))
+"""The intersection table's columns but the last (the clip edge, named for the clip
+boundary): a node, its role and the polygon edge it lies on."""
 
 
 def _node_table(subject: Ring, clip: Ring, edge_of: dict[Point, tuple[str, str]]) -> Table:
@@ -154,11 +153,11 @@ def _node_table(subject: Ring, clip: Ring, edge_of: dict[Point, tuple[str, str]]
     for i, e in enumerate(subject.entries):
         if e.node:
             on_p, on_c = edge_of[e.point]
-            rows.append(step_fields(Node(e.name, e.point, rings.kind_of(subject, i), on_p,
-                                          on_c)))
+            rows.append({"name": e.name, "point": e.point, "type": rings.kind_of(subject, i),
+                         "polygon_edge": on_p, "clip_edge": on_c})
     title = f"Intersections (along the polygon from {subject.entries[0].name})"
-    edge = (f"{clip.title} edge", rf"\text{{{clip.title} edge}}")
-    return Table("intersections", title, columns(Node, clip_edge=edge), tuple(rows))
+    edge = Column("clip_edge", f"{clip.title} edge", rf"\text{{{clip.title} edge}}", "text")
+    return Table("intersections", title, (*NODES, edge), tuple(rows))
 
 
 def _edges_of(named: list[tuple[str, Point]], p: Point) -> str:
@@ -174,8 +173,7 @@ def _edges_of(named: list[tuple[str, Point]], p: Point) -> str:
 
 
 def _listed(key: str, title: str, entries: Sequence[tuple[str, Point]]) -> Table:
-    return Table(key, title, columns(Listed),
-                 tuple(step_fields(Listed(name, p)) for name, p in entries))
+    return Table(key, title, LISTED, tuple({"name": name, "point": p} for name, p in entries))
 
 
 def _clip_boundary(window: Window | None, clip_polygon: Sequence[Point] | None
