@@ -31,7 +31,7 @@ from cgkit.check.compare import check
 from cgkit.commands.cli import cli
 from cgkit.core.conventions import HB
 from cgkit.core.registry import get
-from cgkit.maths.polygons import simplicity_problem
+from cgkit.maths.polygons import locate, simplicity_problem
 from cgkit.views import render
 from tests.cliutil import assert_one_line_error
 
@@ -180,6 +180,23 @@ def test_area_intensities_add_up_to_the_line_area(
     # A parallelogram: base × height = (major-axis extent) × w.
     assert t.result["total_area"] == max(abs(x1 - x0), abs(y1 - y0))
     assert all(0 < s.area <= 1 for s in t.steps)
+
+
+@given(lines, st.sampled_from([Fraction(1), Fraction(1, 3), Fraction(5, 2)]),
+       st.integers(1, 5))
+@settings(max_examples=25)
+def test_supersample_patterns_are_each_centre_located_as_written(
+        ab: tuple[tuple[Fraction, Fraction], tuple[Fraction, Fraction]], w: Fraction,
+        n: int) -> None:
+    # The pattern's integer-scaled test against the decision as written: each sub-pixel
+    # centre x − ½ + (2a + 1)/(2n), y + ½ − (2b + 1)/(2n) located in the exact shape.
+    poly = thick_line(*ab, w)
+    for s in supersample(ab, width=w, subpixels=n).steps:
+        written = tuple(tuple(int(locate((s.x - Fraction(1, 2) + Fraction(2 * a + 1, 2 * n),
+                                          s.y + Fraction(1, 2) - Fraction(2 * b + 1, 2 * n)),
+                                         poly) != "outside") for a in range(n))
+                        for b in range(n))
+        assert s.pattern == written and s.count == sum(map(sum, written)) > 0
 
 
 def test_weighted_mask_is_hearn_and_bakers() -> None:

@@ -26,6 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cache
+from typing import NamedTuple
 
 from cgkit.algorithms.antialias.constraints import ANTIALIAS
 from cgkit.algorithms.antialias.coverage import (
@@ -59,8 +60,7 @@ class AreaStep:
                                   "intensity")
 
 
-@dataclass(frozen=True, slots=True)
-class Overlaps:
+class Overlaps(NamedTuple):  # not a dataclass: cheaper to create at import (cold start)
     """What every row works from: the shape and the pixels it may meet."""
 
     shape: tuple[Point, ...]
@@ -78,12 +78,18 @@ def area_step(ctx: Overlaps, prev: AreaStep | None, k: int, work: Work) -> AreaS
     >>> area_step(Overlaps(shape, Candidates.of(shape, 100)), None, 0, PLAIN)
     AreaStep(k=0, x=0, y=0, area=Fraction(7, 16))
     """
-    pixel = cache(lambda: ctx.candidates.after(
-        None if prev is None else (prev.x, prev.y),
-        lambda x, y: overlap_area(overlap(ctx.shape, x, y)) != 0))
+    areas: dict[tuple[int, int], Number] = {}  # the row's pixel's, found while seeking it
+
+    def area_at(x: int, y: int) -> Number:
+        if (x, y) not in areas:
+            areas[x, y] = overlap_area(overlap(ctx.shape, x, y))
+        return areas[x, y]
+
+    pixel = cache(lambda: ctx.candidates.after(None if prev is None else (prev.x, prev.y),
+                                               lambda x, y: area_at(x, y) != 0))
     x = work("x", lambda: pixel()[0])
     y = work("y", lambda: pixel()[1])
-    area = work("area", lambda: overlap_area(overlap(ctx.shape, x, y)))
+    area = work("area", lambda: area_at(x, y))
     return AreaStep(k, x, y, area)
 
 

@@ -27,9 +27,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, Any, TypeVar
+from typing import Annotated, Any, NamedTuple, TypeVar
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize
@@ -67,8 +66,9 @@ def rows_until_done(step: Callable[[C, R | None, int, Work], R], ctx: C,
     return tuple(rows)
 
 
-@dataclass(frozen=True, slots=True)
-class Shape:
+# The shape and the candidates are NamedTuples, not dataclasses: a frozen dataclass costs
+# a command's cold start about 4 M instructions to create at import, a NamedTuple a seventh.
+class Shape(NamedTuple):
     """The closed region to antialias: its vertices and how it was given."""
 
     vertices: tuple[Point, ...]
@@ -163,19 +163,18 @@ def _polygon(points: Sequence[Point], width: Number | None) -> Shape:
 
 def _clip(poly: Sequence[Point], axis: int, value: Number, low: bool) -> list[Point]:
     """Sutherland–Hodgman against one axis-parallel half-plane (boundary inclusive)."""
-    def inside(p: Point) -> bool:
-        return p[axis] >= value if low else p[axis] <= value
-
+    # Each vertex's side once (exact comparisons with Fractions are dear), not per edge.
+    inside = [p[axis] >= value if low else p[axis] <= value for p in poly]
     out: list[Point] = []
     for i, v2 in enumerate(poly):
         v1 = poly[i - 1]
-        if inside(v1) != inside(v2):
+        if inside[i - 1] != inside[i]:
             t = Fraction(value - v1[axis]) / (v2[axis] - v1[axis])
             other = v1[1 - axis] + t * (v2[1 - axis] - v1[1 - axis])
             cut = point(value, other) if axis == 0 else point(other, value)
             if not out or out[-1] != cut:
                 out.append(cut)
-        if inside(v2) and (not out or out[-1] != v2):
+        if inside[i] and (not out or out[-1] != v2):
             out.append(v2)
     if len(out) > 1 and out[0] == out[-1]:
         out.pop()
@@ -224,8 +223,7 @@ def candidate_pixels(poly: Sequence[Point], max_steps: int) -> list[tuple[int, i
     return out
 
 
-@dataclass(frozen=True, slots=True)
-class Candidates:
+class Candidates(NamedTuple):
     """The pixels whose square meets the shape, column by column, and where each is."""
 
     pixels: tuple[tuple[int, int], ...]

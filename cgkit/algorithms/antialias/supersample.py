@@ -47,12 +47,13 @@ gives 4/16 = 1/4).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cache
 from math import comb
-from typing import Annotated
+from typing import Annotated, NamedTuple
 
 from cgkit.algorithms.antialias.constraints import ANTIALIAS
 from cgkit.algorithms.antialias.coverage import (
@@ -79,6 +80,7 @@ MAX_N = 16
 """Largest sub-pixel grid side (16 × 16 = 256 sub-pixels per pixel)."""
 
 Weights = tuple[tuple[Number, ...], ...]
+Pattern = tuple[tuple[int, ...], ...]
 
 
 def parse_mask(text: str) -> Weights:
@@ -136,8 +138,7 @@ class SuperStep:
                               meaning="the weighted-mask intensity W/ΣW")
 
 
-@dataclass(frozen=True, slots=True)
-class Sampling:
+class Sampling(NamedTuple):  # not a dataclass: cheaper to create at import (cold start)
     """What every row works from: the shape, the pixels it may meet, n and the mask."""
 
     shape: tuple[Point, ...]
@@ -148,13 +149,17 @@ class Sampling:
     @property
     def total(self) -> Number:
         """ΣW, the mask's total weight."""
-        return normalize(sum(Fraction(w) for row in self.weights for w in row))
+        return normalize(sum(w for row in self.weights for w in row))  # exact: int or Fraction
 
-    def after(self, prev: SuperStep | None) -> tuple[int, int]:
-        """The first pixel after ``prev``'s (column by column) with a covered sub-pixel."""
-        return self.candidates.after(None if prev is None else (prev.x, prev.y),
-                                     lambda x, y: any(map(any, pattern(self.shape, x, y,
-                                                                       self.n))))
+    def after(self, prev: SuperStep | None,
+              covered: Callable[[int, int], Pattern] | None = None) -> tuple[int, int]:
+        """The first pixel after ``prev``'s (column by column) with a covered sub-pixel;
+        ``covered`` gives a pixel's pattern (default :func:`pattern`)."""
+        def hit(x: int, y: int) -> bool:
+            found = pattern(self.shape, x, y, self.n) if covered is None else covered(x, y)
+            return any(map(any, found))
+
+        return self.candidates.after(None if prev is None else (prev.x, prev.y), hit)
 
 
 def binomial_mask(n: int) -> tuple[tuple[int, ...], ...]:
@@ -175,10 +180,25 @@ def centre(x: int, y: int, a: int, b: int, n: int) -> Point:
             normalize(y + HALF - Fraction(2 * b + 1, 2 * n)))
 
 
-def pattern(poly: Sequence[Point], x: int, y: int, n: int) -> tuple[tuple[int, ...], ...]:
-    """1 where the sub-pixel's centre is inside the closed shape, top row first."""
-    return tuple(tuple(int(locate(centre(x, y, a, b, n), poly) != "outside") for a in range(n))
-                 for b in range(n))
+def pattern(poly: Sequence[Point], x: int, y: int, n: int) -> Pattern:
+    """1 where the sub-pixel's centre is inside the closed shape, top row first.
+
+    Each centre is tested in integers, the shape and the centres scaled by
+    2n·(the shape's common denominator): a positive scale changes no inside,
+    boundary or outside answer, and no Fraction is built per centre.
+
+    Examples
+    --------
+    >>> from cgkit.algorithms.antialias.coverage import thick_line
+    >>> pattern(thick_line((0, 0), (4, 2), 1), 1, 0, 3)
+    ((1, 1, 1), (1, 1, 0), (0, 0, 0))
+    """
+    scale = 2 * n * math.lcm(*(Fraction(c).denominator for v in poly for c in v))
+    shape = [(int(v[0] * scale), int(v[1] * scale)) for v in poly]
+    unit = scale // (2 * n)  # centre(x, y, a, b, n)·scale, in steps of 1/(2n)
+    left, top = (2 * n * x - n + 1) * unit, (2 * n * y + n - 1) * unit
+    return tuple(tuple(int(locate((left + 2 * a * unit, top - 2 * b * unit), shape) != "outside")
+                       for a in range(n)) for b in range(n))
 
 
 def super_step(ctx: Sampling, prev: SuperStep | None, k: int, work: Work) -> SuperStep:
@@ -196,10 +216,17 @@ def super_step(ctx: Sampling, prev: SuperStep | None, k: int, work: Work) -> Sup
               intensity=Fraction(5, 9), weight=10, weighted=Fraction(5, 8))
     """
     n = ctx.n
-    pixel = cache(lambda: ctx.after(prev))
+    patterns: dict[tuple[int, int], Pattern] = {}  # the row's pixel's, found while seeking it
+
+    def covered(x: int, y: int) -> Pattern:
+        if (x, y) not in patterns:
+            patterns[x, y] = pattern(ctx.shape, x, y, n)
+        return patterns[x, y]
+
+    pixel = cache(lambda: ctx.after(prev, covered))
     x = work("x", lambda: pixel()[0])
     y = work("y", lambda: pixel()[1])
-    pat = work("pattern", lambda: pattern(ctx.shape, x, y, n))
+    pat = work("pattern", lambda: covered(x, y))
     count = work("count", lambda: sum(map(sum, pat)))
     intensity = work("intensity", lambda: normalize(Fraction(count, n * n)))
     weight = work("weight", lambda: normalize(sum(
