@@ -189,12 +189,17 @@ def overlap(poly: Sequence[Point], x: int, y: int) -> list[Point]:
     >>> [text(p) for p in overlap(thick_line((0, 0), (4, 2), 1), 1, 0)]
     ['(0.5, 0.5)', '(0.5, -0.25)', '(1.5, 0.25)', '(1.5, 0.5)']
     """
-    out = list(poly)
-    for axis, value, low in ((0, x - HALF, True), (0, x + HALF, False),
-                             (1, y - HALF, True), (1, y + HALF, False)):
+    # Clipped in integers as far as it can be: the shape and the square scaled by
+    # 2·(the shape's common denominator), so only the cuts are fractions; the points are
+    # scaled back (the same exact points, fewer Fraction operations).
+    scale = 2 * math.lcm(*(Fraction(c).denominator for v in poly for c in v))
+    out: list[Point] = [(int(v[0] * scale), int(v[1] * scale)) for v in poly]
+    half = scale // 2
+    for axis, value, low in ((0, x * scale - half, True), (0, x * scale + half, False),
+                             (1, y * scale - half, True), (1, y * scale + half, False)):
         if out:
             out = _clip(out, axis, value, low)
-    return out
+    return [point(Fraction(p[0]) / scale, Fraction(p[1]) / scale) for p in out]
 
 
 def overlap_area(piece: Sequence[Point]) -> Number:

@@ -7,6 +7,7 @@ declares the algorithm and writes its tables.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from fractions import Fraction
 from typing import NamedTuple
@@ -127,16 +128,26 @@ def _same_direction(a: Point, b: Point, poly: Sequence[Point]) -> bool:
 
 def classify(subject: Ring, clip: Ring) -> None:
     """Keep polygon pieces inside (or along, same way) the window, window pieces inside."""
-    spoly = [e.point for e in subject.entries]
-    cpoly = [e.point for e in clip.entries]
-    for i, e in enumerate(subject.entries):
-        b = subject.entries[subject.end(i)].point
-        where = locate(_midpoint(e.point, b), cpoly)
+    # Located in integers: both lists scaled by 2·(their common denominator), so every
+    # piece's midpoint is a point of integers too.  A positive scale changes no answer,
+    # and locate then scales nothing per test.
+    points = [e.point for e in subject.entries] + [e.point for e in clip.entries]
+    scale = 2 * math.lcm(*(Fraction(c).denominator for p in points for c in p))
+    spoly = [(int(e.point[0] * scale), int(e.point[1] * scale)) for e in subject.entries]
+    cpoly = [(int(e.point[0] * scale), int(e.point[1] * scale)) for e in clip.entries]
+    for i, a in enumerate(spoly):
+        b = spoly[subject.end(i)]
+        where = locate(_half_way(a, b), cpoly)
         subject.kept[i] = where == "inside" or (where == "boundary"
-                                                and _same_direction(e.point, b, cpoly))
-    for i, e in enumerate(clip.entries):
-        b = clip.entries[clip.end(i)].point
-        clip.kept[i] = locate(_midpoint(e.point, b), spoly) == "inside"
+                                                and _same_direction(a, b, cpoly))
+    for i, a in enumerate(cpoly):
+        b = cpoly[clip.end(i)]
+        clip.kept[i] = locate(_half_way(a, b), spoly) == "inside"
+
+
+def _half_way(a: tuple[int, int], b: tuple[int, int]) -> Point:
+    """The midpoint of two points whose coordinates are even integers."""
+    return (a[0] + b[0]) // 2, (a[1] + b[1]) // 2
 
 
 def kind_of(subject: Ring, i: int) -> str:
