@@ -39,21 +39,22 @@ class Entry(NamedTuple):
 
 
 class Ring:
-    """One boundary as a clockwise list, which pieces (entry i → i + 1) are kept, and which
-    were walked."""
+    """One boundary as a clockwise list, which pieces (entry i → i + 1) are kept, which
+    were walked, and where each node lies on the boundary as given (``at P2``, ``P1P2``)."""
 
-    __slots__ = ("entries", "kept", "title", "walked")
+    __slots__ = ("edges", "entries", "kept", "title", "walked")
 
     def __init__(self, title: str, entries: list[Entry], kept: list[bool],
-                 walked: list[bool]) -> None:
+                 walked: list[bool], edges: dict[Point, str]) -> None:
         self.title = title
         self.entries = entries
         self.kept = kept
         self.walked = walked
+        self.edges = edges
 
     def __repr__(self) -> str:
         return (f"Ring(title={self.title!r}, entries={self.entries!r}, kept={self.kept!r}, "
-                f"walked={self.walked!r})")
+                f"walked={self.walked!r}, edges={self.edges!r})")
 
     def index(self, p: Point) -> int | None:
         """Position of point ``p`` in the list (a node is in both lists)."""
@@ -95,11 +96,16 @@ def nodes(subject: Sequence[Point], clip: Sequence[Point]) -> list[Point]:
 
 def ring(title: str, named: list[tuple[str, Point]], nodes: Sequence[Point],
           names: dict[Point, str], counter: list[int]) -> Ring:
-    """A boundary list with the nodes inserted along each edge, in order."""
+    """A boundary list with the nodes inserted along each edge, in order.
+
+    A node's place on the boundary is the vertex it is (by its name in ``named``), else
+    the first edge it lies inside.
+    """
     entries: list[Entry] = []
     node_set = set(nodes)
+    edges = {a: f"at {name}" for name, a in named if a in node_set}
     for i, (name, a) in enumerate(named):
-        b = named[(i + 1) % len(named)][1]
+        other, b = named[(i + 1) % len(named)]
         entries.append(Entry(names.setdefault(a, name), a, a in node_set))
         inner = sorted((p for p in nodes if p not in (a, b) and on_segment(p, a, b)),
                        key=lambda p: along(p, a, b))
@@ -108,8 +114,9 @@ def ring(title: str, named: list[tuple[str, Point]], nodes: Sequence[Point],
                 counter[0] += 1
                 names[p] = f"I{counter[0]}"
             entries.append(Entry(names[p], p, True))
+            edges.setdefault(p, f"{name}{other}")
     n = len(entries)
-    return Ring(title, entries, [False] * n, [False] * n)
+    return Ring(title, entries, [False] * n, [False] * n, edges)
 
 
 def _midpoint(a: Point, b: Point) -> Point:

@@ -83,7 +83,7 @@ from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Table, Trace, check_length
-from cgkit.maths.polygons import Point, area, on_segment, point, signed_area
+from cgkit.maths.polygons import Point, area, point, signed_area
 
 
 @dataclass(frozen=True, slots=True)
@@ -160,18 +160,6 @@ def _node_table(subject: Ring, clip: Ring, edge_of: dict[Point, tuple[str, str]]
     return Table("intersections", title, (*NODES, edge), tuple(rows))
 
 
-def _edges_of(named: list[tuple[str, Point]], p: Point) -> str:
-    """``P1P2`` for a point inside edge P1P2, ``at P2`` for a vertex."""
-    for name, v in named:
-        if v == p:
-            return f"at {name}"
-    for i, (name, a) in enumerate(named):
-        other, b = named[(i + 1) % len(named)]
-        if on_segment(p, a, b):
-            return f"{name}{other}"
-    return ""
-
-
 def _listed(key: str, title: str, entries: Sequence[tuple[str, Point]]) -> Table:
     return Table(key, title, LISTED, tuple({"name": name, "point": p} for name, p in entries))
 
@@ -243,7 +231,7 @@ def weiler_atherton(polygon: SubjectPolygon, *, window: OptionalWindow = None,
     ctx = Walk(tuple((name, follow) for name, _, follow in stops),
                {name: p for p, name in names.items()}, rings.kinds(subject, clip))
     steps = unfold(weiler_atherton_step, ctx, len(stops))
-    edge_of = {p: (_edges_of(subject_named, p), _edges_of(clip_named, p)) for p in meets}
+    edge_of = {p: (subject.edges.get(p, ""), clip.edges.get(p, "")) for p in meets}
     tables = _tables(subject, clip, edge_of, polygons)
     notes = []
     if signed_area(subject_pts) > 0:
