@@ -229,8 +229,8 @@ def super_step(ctx: Sampling, prev: SuperStep | None, k: int, work: Work) -> Sup
     pat = work("pattern", lambda: covered(x, y))
     count = work("count", lambda: sum(map(sum, pat)))
     intensity = work("intensity", lambda: normalize(Fraction(count, n * n)))
-    weight = work("weight", lambda: normalize(sum(
-        Fraction(ctx.weights[b][a]) for b in range(n) for a in range(n) if pat[b][a])))
+    weight = work("weight", lambda: normalize(sum(  # exact weights: int or Fraction
+        ctx.weights[b][a] for b in range(n) for a in range(n) if pat[b][a])))
     weighted = work("weighted", lambda: normalize(Fraction(weight) / Fraction(ctx.total)))
     return SuperStep(k, x, y, pat, count, intensity, weight, weighted)
 
