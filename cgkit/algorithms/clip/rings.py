@@ -7,9 +7,10 @@ declares the algorithm and writes its tables.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from fractions import Fraction
+from typing import NamedTuple
 
 from cgkit.core.errors import ParamError
 from cgkit.maths.polygons import (
@@ -25,8 +26,11 @@ from cgkit.maths.polygons import (
 )
 
 
-@dataclass(frozen=True, slots=True)
-class Entry:
+# Neither record is a dataclass, which costs a command's cold start about 4 M instructions
+# to create at import (a NamedTuple or a plain class a small part of that).  An entry is a
+# value (a NamedTuple); a ring is a working record the walk marks as it goes and tells
+# apart by identity (a plain class).
+class Entry(NamedTuple):
     """A point of a clockwise boundary list: a vertex or an inserted node."""
 
     name: str
@@ -34,15 +38,23 @@ class Entry:
     node: bool
 
 
-@dataclass
 class Ring:
-    """One boundary as a clockwise list, which pieces (entry i → i + 1) are kept, and which
-    were walked."""
+    """One boundary as a clockwise list, which pieces (entry i → i + 1) are kept, which
+    were walked, and where each node lies on the boundary as given (``at P2``, ``P1P2``)."""
 
-    title: str
-    entries: list[Entry]
-    kept: list[bool]
-    walked: list[bool]
+    __slots__ = ("edges", "entries", "kept", "title", "walked")
+
+    def __init__(self, title: str, entries: list[Entry], kept: list[bool],
+                 walked: list[bool], edges: dict[Point, str]) -> None:
+        self.title = title
+        self.entries = entries
+        self.kept = kept
+        self.walked = walked
+        self.edges = edges
+
+    def __repr__(self) -> str:
+        return (f"Ring(title={self.title!r}, entries={self.entries!r}, kept={self.kept!r}, "
+                f"walked={self.walked!r}, edges={self.edges!r})")
 
     def index(self, p: Point) -> int | None:
         """Position of point ``p`` in the list (a node is in both lists)."""
@@ -84,11 +96,16 @@ def nodes(subject: Sequence[Point], clip: Sequence[Point]) -> list[Point]:
 
 def ring(title: str, named: list[tuple[str, Point]], nodes: Sequence[Point],
           names: dict[Point, str], counter: list[int]) -> Ring:
-    """A boundary list with the nodes inserted along each edge, in order."""
+    """A boundary list with the nodes inserted along each edge, in order.
+
+    A node's place on the boundary is the vertex it is (by its name in ``named``), else
+    the first edge it lies inside.
+    """
     entries: list[Entry] = []
     node_set = set(nodes)
+    edges = {a: f"at {name}" for name, a in named if a in node_set}
     for i, (name, a) in enumerate(named):
-        b = named[(i + 1) % len(named)][1]
+        other, b = named[(i + 1) % len(named)]
         entries.append(Entry(names.setdefault(a, name), a, a in node_set))
         inner = sorted((p for p in nodes if p not in (a, b) and on_segment(p, a, b)),
                        key=lambda p: along(p, a, b))
@@ -97,8 +114,9 @@ def ring(title: str, named: list[tuple[str, Point]], nodes: Sequence[Point],
                 counter[0] += 1
                 names[p] = f"I{counter[0]}"
             entries.append(Entry(names[p], p, True))
+            edges.setdefault(p, f"{name}{other}")
     n = len(entries)
-    return Ring(title, entries, [False] * n, [False] * n)
+    return Ring(title, entries, [False] * n, [False] * n, edges)
 
 
 def _midpoint(a: Point, b: Point) -> Point:
@@ -117,16 +135,26 @@ def _same_direction(a: Point, b: Point, poly: Sequence[Point]) -> bool:
 
 def classify(subject: Ring, clip: Ring) -> None:
     """Keep polygon pieces inside (or along, same way) the window, window pieces inside."""
-    spoly = [e.point for e in subject.entries]
-    cpoly = [e.point for e in clip.entries]
-    for i, e in enumerate(subject.entries):
-        b = subject.entries[subject.end(i)].point
-        where = locate(_midpoint(e.point, b), cpoly)
+    # Located in integers: both lists scaled by 2·(their common denominator), so every
+    # piece's midpoint is a point of integers too.  A positive scale changes no answer,
+    # and locate then scales nothing per test.
+    points = [e.point for e in subject.entries] + [e.point for e in clip.entries]
+    scale = 2 * math.lcm(*(Fraction(c).denominator for p in points for c in p))
+    spoly = [(int(e.point[0] * scale), int(e.point[1] * scale)) for e in subject.entries]
+    cpoly = [(int(e.point[0] * scale), int(e.point[1] * scale)) for e in clip.entries]
+    for i, a in enumerate(spoly):
+        b = spoly[subject.end(i)]
+        where = locate(_half_way(a, b), cpoly)
         subject.kept[i] = where == "inside" or (where == "boundary"
-                                                and _same_direction(e.point, b, cpoly))
-    for i, e in enumerate(clip.entries):
-        b = clip.entries[clip.end(i)].point
-        clip.kept[i] = locate(_midpoint(e.point, b), spoly) == "inside"
+                                                and _same_direction(a, b, cpoly))
+    for i, a in enumerate(cpoly):
+        b = cpoly[clip.end(i)]
+        clip.kept[i] = locate(_half_way(a, b), spoly) == "inside"
+
+
+def _half_way(a: tuple[int, int], b: tuple[int, int]) -> Point:
+    """The midpoint of two points whose coordinates are even integers."""
+    return (a[0] + b[0]) // 2, (a[1] + b[1]) // 2
 
 
 def kind_of(subject: Ring, i: int) -> str:
