@@ -1,4 +1,4 @@
-"""Exact 3-D vectors and planes, and the worksheet row the visible-surface traces share.
+"""Exact 3-D vectors and planes (the worksheet row is :mod:`cgkit.maths.worksheet`).
 
 Decisions stated once
     *Plane from three vertices* (Hearn & Baker's determinant form)::
@@ -26,12 +26,10 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from fractions import Fraction
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize
-from cgkit.core.records import column, columns
 from cgkit.core.trace import Expr
 from cgkit.maths.overlap import is_convex
 
@@ -158,24 +156,3 @@ PLANE_FORMULAS = ("y₁(z₂ − z₃) + y₂(z₃ − z₁) + y₃(z₁ − z�
                   "z₁(x₂ − x₃) + z₂(x₃ − x₁) + z₃(x₁ − x₂)",
                   "x₁(y₂ − y₃) + x₂(y₃ − y₁) + x₃(y₁ − y₂)",
                   "−x₁(y₂z₃ − y₃z₂) − x₂(y₃z₁ − y₁z₃) − x₃(y₁z₂ − y₂z₁)")
-
-
-@dataclass(frozen=True, slots=True)
-class WorkRow:
-    """One worksheet line: the quantity, its formula, the substitution and the value."""
-
-    k: int = column("k")
-    name: str = column("quantity", r"\text{quantity}", kind="text", aliases=("name", "what"),
-                       meaning="what the line works out")
-    symbol: str = column("symbol", r"\text{symbol}", kind="text", aliases=("sym",),
-                         meaning="its symbol")
-    formula: str | None = column("formula", r"\text{formula}", kind="text",
-                                 aliases=("equation", "rule"), meaning="its formula")
-    substituted: Expr | None = column("substituted", r"\text{substituted}", kind="expr",
-                                      aliases=("substitution", "working", "values"),
-                                      meaning="the formula with the values substituted")
-    value: Number | None = column("value", r"\text{value}", aliases=("result", "="),
-                                  meaning="its value")
-
-
-WORK_COLUMNS = columns(WorkRow)

@@ -21,7 +21,8 @@ from cgkit.core.records import column
 from cgkit.core.steps import Work
 from cgkit.core.trace import Expr
 from cgkit.maths import surds
-from cgkit.maths.space import Plane, Vec3, WorkRow, vec
+from cgkit.maths.space import Plane, Vec3, vec
+from cgkit.maths.worksheet import WorkRow
 
 DECIMALS = 6
 """Places of the decimal shown beside an irrational value."""

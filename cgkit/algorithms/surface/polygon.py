@@ -48,7 +48,6 @@ from cgkit.maths.space import (
     PLANE_FORMULAS,
     Plane,
     Vec3,
-    WorkRow,
     cross,
     dot,
     plane_exprs,
@@ -58,6 +57,7 @@ from cgkit.maths.space import (
     sub,
     vec,
 )
+from cgkit.maths.worksheet import WorkRow
 
 LINES = (("plane coefficient", "A", PLANE_FORMULAS[0]),
          ("plane coefficient", "B", PLANE_FORMULAS[1]),

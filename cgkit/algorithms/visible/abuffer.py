@@ -60,6 +60,7 @@ from cgkit.algorithms.visible.scene import (
     depth_at,
     grid_table,
     pixel_box,
+    pixel_rows,
     plane_constants,
     scene,
     shapes,
@@ -77,7 +78,6 @@ from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Constant, Trace, check_length
 from cgkit.maths.polygons import locate
 from cgkit.maths.space import Plane, Polygon3, projection
-from cgkit.views.scene import pixel_rows
 
 MAX_SIDE = 16
 """Largest grid side in pixels."""

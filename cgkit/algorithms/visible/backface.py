@@ -42,10 +42,8 @@ from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import Column, Expr, Table, Trace
 from cgkit.maths.space import (
     PLANE_FORMULAS,
-    WORK_COLUMNS,
     Plane,
     Vec3,
-    WorkRow,
     checked_plane,
     dot,
     plane_exprs,
@@ -53,6 +51,7 @@ from cgkit.maths.space import (
     projection,
     side,
 )
+from cgkit.maths.worksheet import WORK_COLUMNS, WorkRow
 
 VIEW = (0, 0, -1)
 """H&B: the viewer on +z looking along −z."""

@@ -23,8 +23,8 @@ from __future__ import annotations
 
 import string
 from collections.abc import Sequence
-from dataclasses import dataclass
 from fractions import Fraction
+from typing import NamedTuple
 
 from cgkit.algorithms.visible.scene import ceil, floor
 from cgkit.core.exact import Number, normalize
@@ -33,13 +33,12 @@ from cgkit.maths.space import Polygon3, projection
 LETTERS = string.ascii_uppercase
 
 
-@dataclass(frozen=True, slots=True)
-class Edge:
+class Edge(NamedTuple):
     """An edge-table entry: a non-horizontal edge, its surface and its ends."""
 
     name: str
     surface: int
-    index: int
+    position: int  # its place in the surface's polygon (not ``index``: a tuple's method)
     upper: tuple[Number, Number]
     lower: tuple[Number, Number]
     inv_m: Number
@@ -53,8 +52,7 @@ class Edge:
         return self.lower[1] <= y <= self.upper[1]
 
 
-@dataclass(frozen=True, slots=True)
-class Entry:
+class Entry(NamedTuple):
     """One active edge on one scan line: its x and what it does to its surface's flag."""
 
     edge: Edge
@@ -93,7 +91,7 @@ def active_edges(edges: Sequence[Edge], y: int) -> list[Entry]:
     # At a shared x the edge further left just off the line comes first: below the line
     # (x falls by 1/m) for an edge going on down, above it (x rises by 1/m) for one ending.
     live.sort(key=lambda t: (t[1], t[0].surface,
-                             -t[0].inv_m if t[0].lower[1] < y else t[0].inv_m, t[0].index))
+                             -t[0].inv_m if t[0].lower[1] < y else t[0].inv_m, t[0].position))
     out = []
     for e, x in live:
         xs = [v for f, v in live if f.surface == e.surface]
@@ -146,8 +144,7 @@ ONE, COHERENT, DEPTH = "one flag on", "coherence: as line {y}", "depth calculati
 """The rules a span's surface is found by (``{y}``: the line above)."""
 
 
-@dataclass(frozen=True, slots=True)
-class Span:
+class Span(NamedTuple):
     """One span of one scan line: its pixels, the flags on, and how its surface is found.
 
     ``same_as`` is the row of the span of the line above that coherence keeps

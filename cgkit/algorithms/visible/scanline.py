@@ -13,7 +13,7 @@ Decisions stated once
     is nearer (larger z: H&B 2nd ed., the default).  There is no depth
     buffer, so no initial depth.
     *Pixels* are the grid points (x, y) of the projections' bounding box (at
-    most :data:`~cgkit.algorithms.visible.zbuffer.MAX_SIDE` a side), so a
+    most :data:`~cgkit.algorithms.visible.scene.MAX_SIDE` a side), so a
     surface covers the same pixels as in the depth buffer (its closed
     projection).  Projections must be convex.
     *Edges, flags and spans*: see :mod:`cgkit.algorithms.visible.edges`; at
@@ -46,8 +46,8 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, NamedTuple
 
 from cgkit.algorithms.visible.conventions import NEARER, nearest
 from cgkit.algorithms.visible.edges import (
@@ -60,16 +60,17 @@ from cgkit.algorithms.visible.edges import (
     spans,
 )
 from cgkit.algorithms.visible.scene import (
+    MAX_SIDE,
     Surfaces,
     depth_at,
     grid_table,
     pixel_box,
+    pixel_rows,
     plane_constants,
     scene,
     shapes,
 )
 from cgkit.algorithms.visible.slips import SCANLINE
-from cgkit.algorithms.visible.zbuffer import MAX_SIDE
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number
@@ -78,7 +79,6 @@ from cgkit.core.registry import ANIMATED, RASTER, algorithm
 from cgkit.core.steps import PLAIN, Work
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Table, Trace, check_length
 from cgkit.maths.space import Plane, Polygon3
-from cgkit.views.scene import pixel_rows
 
 MAX_SURFACES = 8
 """Most surfaces: 26 vertex letters hold at most eight triangles."""
@@ -128,8 +128,7 @@ class WideSpanStep(SpanStep):
     z8: Number | None = _z(8)  # noqa: RUF009
 
 
-@dataclass(frozen=True, slots=True)
-class SpanScan:
+class SpanScan(NamedTuple):
     """The scan-line method's context: the planes, every span, the surface coherence keeps
     for each span (filled in as the spans are worked) and the convention."""
 
@@ -197,12 +196,12 @@ def _draw(s: SpanScan) -> tuple[SpanScan, tuple[SpanStep, ...]]:
     """Every span worked by :func:`scanline_step`, coherence keeping the surface the span
     of the line above was given."""
     kept: list[int | None] = []
-    s = replace(s, kept=kept)  # the step reads each span's entry, appended just before
+    s = s._replace(kept=kept)  # the step reads each span's entry, appended just before
     rows: list[SpanStep] = []
     for k, span in enumerate(s.spans):
         kept.append(None if span.same_as is None else surface_index(rows[span.same_as].visible))
         rows.append(scanline_step(s, rows[-1] if rows else None, k, PLAIN))
-    return replace(s, kept=tuple(kept)), tuple(rows)
+    return s._replace(kept=tuple(kept)), tuple(rows)
 
 
 def crossings(s: SpanScan, rows: Sequence[SpanStep]) -> list[tuple[int, int, int]]:

@@ -23,7 +23,7 @@ Examples
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from fractions import Fraction
 from typing import Annotated, Any
 
@@ -43,6 +43,9 @@ from cgkit.maths.space import (
     surface_planes,
 )
 
+MAX_SIDE = 24
+"""Largest grid side in pixels of the depth buffer and the scan-line method (an exam grid is
+about 8 × 8)."""
 SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉"
 ROLES = ("original", "result", "viewport", "focus", "obstacle", "boundary")
 """The picture roles (colours) of S1, S2, …, repeating after six surfaces."""
@@ -160,3 +163,21 @@ def grid_table(key: str, title: str, xs: range, ys: range, data: Sequence[Sequen
     return Table(key, title, cols,
                  tuple({"y": y, **{f"x{x}": v for x, v in zip(xs, r, strict=True)}}
                        for y, r in zip(ys, data, strict=True)))
+
+
+def pixel_rows(pixels: Iterable[tuple[int, int]],
+               marks: Iterable[tuple[tuple[int, int], int]]) -> list[int | None]:
+    """``pixel_steps`` for ``pixels`` in their own order: each one's first row in ``marks``.
+
+    The rule of :func:`cgkit.views.scene.pixel_rows`, written here because importing that
+    view module would create its picture record on every run of these methods.
+
+    Examples
+    --------
+    >>> pixel_rows([(1, 0), (0, 0)], [((0, 0), 0), ((1, 0), 2), ((0, 0), 3)])
+    [2, 0]
+    """
+    first: dict[tuple[int, int], int] = {}
+    for pixel, row in marks:
+        first.setdefault(pixel, row)
+    return [first.get(p) for p in pixels]

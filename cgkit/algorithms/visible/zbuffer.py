@@ -43,9 +43,9 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated
+from typing import Annotated, NamedTuple
 
 from cgkit.algorithms.visible.conventions import (
     DEPTH_TIE,
@@ -55,11 +55,13 @@ from cgkit.algorithms.visible.conventions import (
     writes,
 )
 from cgkit.algorithms.visible.scene import (
+    MAX_SIDE,
     Surfaces,
     covered,
     depth_at,
     grid_table,
     pixel_box,
+    pixel_rows,
     plane_constants,
     scene,
     shapes,
@@ -74,10 +76,6 @@ from cgkit.core.registry import ANIMATED, RASTER, algorithm
 from cgkit.core.steps import PLAIN, Work
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Constant, Trace, check_length
 from cgkit.maths.space import Plane, Polygon3
-from cgkit.views.scene import pixel_rows
-
-MAX_SIDE = 24
-"""Largest grid side in pixels (an exam grid is about 8 × 8)."""
 
 
 def _depth0(text: str) -> Number | str:
@@ -120,8 +118,7 @@ class DepthStep:
                          meaning="the refresh (frame) buffer at the pixel after the test")
 
 
-@dataclass(frozen=True, slots=True)
-class Pixel:
+class Pixel(NamedTuple):
     """Where the scan of one surface is at one row: the pixel and how its z is found.
 
     ``above`` is the row of the first pixel of the scan line above, which the
@@ -136,8 +133,7 @@ class Pixel:
     above: int | None
 
 
-@dataclass(frozen=True, slots=True)
-class Before:
+class Before(NamedTuple):
     """What the buffers hold at a row's pixel before it, and the z its rule starts from."""
 
     stored: Number | None
@@ -145,8 +141,7 @@ class Before:
     above_z: Number | None
 
 
-@dataclass(frozen=True, slots=True)
-class DepthScan:
+class DepthScan(NamedTuple):
     """The depth buffer's context: the planes, the pixels in drawing order, the buffers
     before each row (filled in as the rows are drawn) and the convention."""
 
@@ -209,6 +204,7 @@ def zbuffer_step(s: DepthScan, prev: DepthStep | None, k: int, work: Work) -> De
     >>> t = zbuffer([((0, 0, 0), (4, 0, 2), (0, 4, 1))])
     >>> t.steps[6].z, zbuffer_step(t.context, t.steps[6], 7, PLAIN).z
     (Fraction(1, 4), Fraction(3, 4))
+    >>> from dataclasses import replace
     >>> zbuffer_step(t.context, replace(t.steps[6], z=Fraction(1, 2)), 7, PLAIN).z
     1
     """
@@ -232,7 +228,7 @@ def draw(s: DepthScan, start: Number | None) -> tuple[DepthScan, tuple[DepthStep
     depths: dict[tuple[int, int], Number | None] = {}
     frame: dict[tuple[int, int], str] = {}
     before: list[Before] = []
-    s = replace(s, before=before)  # the step reads each row's entry, appended just before
+    s = s._replace(before=before)  # the step reads each row's entry, appended just before
     rows: list[DepthStep] = []
     for k, px in enumerate(s.pixels):
         where = (px.x, px.y)
@@ -242,7 +238,7 @@ def draw(s: DepthScan, start: Number | None) -> tuple[DepthScan, tuple[DepthStep
         if row.nearer == "yes":
             depths[where], frame[where] = row.z, row.surface
         rows.append(row)
-    return replace(s, before=tuple(before)), tuple(rows)
+    return s._replace(before=tuple(before)), tuple(rows)
 
 
 def _constants(i: int, poly: Polygon3, plane: Plane) -> list[Constant]:
