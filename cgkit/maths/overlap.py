@@ -24,20 +24,6 @@ from cgkit.core.exact import Number, normalize
 from cgkit.maths.polygons import Point, cross, signed_area
 
 
-def is_convex(poly: Sequence[Point]) -> bool:
-    """A convex polygon with non-zero area (collinear vertices allowed).
-
-    Examples
-    --------
-    >>> is_convex([(0, 0), (4, 0), (4, 4), (0, 4)]), is_convex([(0, 0), (4, 0), (1, 1), (0, 4)])
-    (True, False)
-    """
-    n = len(poly)
-    turns = {(c > 0) - (c < 0) for i in range(n)
-             if (c := cross(poly[i], poly[(i + 1) % n], poly[(i + 2) % n]))}
-    return len(turns) == 1 and signed_area(poly) != 0
-
-
 def ccw(poly: Sequence[Point]) -> list[Point]:
     """The vertices counter-clockwise."""
     return list(poly) if signed_area(poly) > 0 else list(reversed(poly))

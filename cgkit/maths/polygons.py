@@ -76,6 +76,20 @@ def signed_area(poly: Sequence[Point]) -> Number:
     return normalize(Fraction(twice) / 2)
 
 
+def is_convex(poly: Sequence[Point]) -> bool:
+    """A convex polygon with non-zero area (collinear vertices allowed).
+
+    Examples
+    --------
+    >>> is_convex([(0, 0), (4, 0), (4, 4), (0, 4)]), is_convex([(0, 0), (4, 0), (1, 1), (0, 4)])
+    (True, False)
+    """
+    n = len(poly)
+    turns = {(c > 0) - (c < 0) for i in range(n)
+             if (c := cross(poly[i], poly[(i + 1) % n], poly[(i + 2) % n]))}
+    return len(turns) == 1 and signed_area(poly) != 0
+
+
 def area(polys: Sequence[Sequence[Point]]) -> Number:
     """Total unsigned area of several polygons."""
     return normalize(sum((abs(Fraction(signed_area(p))) for p in polys), Fraction(0)))

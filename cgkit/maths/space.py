@@ -31,7 +31,7 @@ from fractions import Fraction
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize
 from cgkit.core.trace import Expr
-from cgkit.maths.overlap import is_convex
+from cgkit.maths.polygons import is_convex
 
 Vec3 = tuple[Number, Number, Number]
 Plane = tuple[Number, Number, Number, Number]

@@ -52,7 +52,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated
+from typing import Annotated, NamedTuple
 
 from cgkit.algorithms.visible.conventions import NEARER, nearest_first
 from cgkit.algorithms.visible.scene import (
@@ -163,8 +163,7 @@ def mask_bits(text: str, n: int) -> tuple[bool, ...]:
     return tuple(c == "1" for r in rows for c in r)
 
 
-@dataclass(frozen=True, slots=True)
-class Fragment:
+class Fragment(NamedTuple):
     """Where the resolve is at one row: the pixel, the fragment's surface (None: the
     background) and T, each sample's share still seen before the fragment."""
 
@@ -175,8 +174,7 @@ class Fragment:
     first: bool
 
 
-@dataclass(frozen=True, slots=True)
-class Resolve:
+class Resolve(NamedTuple):
     """The A-buffer's context: the projections and planes, the samples, each surface's
     intensity and opacity, the background, and the fragments in resolve order."""
 

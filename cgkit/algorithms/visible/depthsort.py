@@ -54,7 +54,8 @@ from cgkit.core.records import column, columns
 from cgkit.core.registry import FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import Column, Expr, Table, Trace
-from cgkit.maths.overlap import is_convex, overlap_area
+from cgkit.maths.overlap import overlap_area
+from cgkit.maths.polygons import is_convex
 from cgkit.maths.space import Plane, Polygon3, checked_plane, polygon3, projection, side
 
 

@@ -21,7 +21,6 @@ change in an edge's x per scan line.
 
 from __future__ import annotations
 
-import string
 from collections.abc import Sequence
 from fractions import Fraction
 from typing import NamedTuple
@@ -30,7 +29,9 @@ from cgkit.algorithms.visible.scene import ceil, floor
 from cgkit.core.exact import Number, normalize
 from cgkit.maths.space import Polygon3, projection
 
-LETTERS = string.ascii_uppercase
+LETTERS = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+"""The vertex names, S1's first (written out: ``string.ascii_uppercase`` would import
+``string``, whose ``Template`` compiles a regular expression on every run)."""
 
 
 class Edge(NamedTuple):

@@ -84,7 +84,8 @@ MAX_SURFACES = 8
 """Most surfaces: 26 vertex letters hold at most eight triangles."""
 
 
-def _z(i: int) -> Any:
+def depth_column(i: int) -> Any:
+    """The column of the depth of S``i`` at a span's first pixel."""
     return column(f"z(S{i})", f"z(S_{i})", aliases=(f"z{i}", f"zs{i}", f"z(s{i})"),
                   meaning=f"the depth of S{i} at the span's first pixel")
 
@@ -107,25 +108,14 @@ class SpanStep:
     flags: str = column("flags on", r"\text{flags on}", kind="text",
                         aliases=("flags", "flag", "on", "flagson"),
                         meaning="the surfaces whose flags are on along the span")
-    z1: Number | None = _z(1)  # noqa: RUF009 - column() made for one surface number
-    z2: Number | None = _z(2)  # noqa: RUF009
-    z3: Number | None = _z(3)  # noqa: RUF009
+    z1: Number | None = depth_column(1)  # noqa: RUF009 - column() made for one surface number
+    z2: Number | None = depth_column(2)  # noqa: RUF009
+    z3: Number | None = depth_column(3)  # noqa: RUF009
     rule: str = column("rule", r"\text{rule}", kind="text", aliases=("method", "how"),
                        meaning="how the surface is found: one flag, coherence or depths")
     visible: str = column("visible", r"\text{visible}", kind="text",
                           aliases=("surface", "entered", "nearest", "shown"),
                           meaning="the surface entered for the whole span")
-
-
-@dataclass(frozen=True, slots=True)
-class WideSpanStep(SpanStep):
-    """A span of a scene of four or more surfaces: their depths too."""
-
-    z4: Number | None = _z(4)  # noqa: RUF009
-    z5: Number | None = _z(5)  # noqa: RUF009
-    z6: Number | None = _z(6)  # noqa: RUF009
-    z7: Number | None = _z(7)  # noqa: RUF009
-    z8: Number | None = _z(8)  # noqa: RUF009
 
 
 class SpanScan(NamedTuple):
@@ -140,7 +130,12 @@ class SpanScan(NamedTuple):
     @property
     def record(self) -> type[SpanStep]:
         """The step record: three depth columns, or eight for a wider scene."""
-        return SpanStep if len(self.planes) <= 3 else WideSpanStep
+        if len(self.planes) <= 3:
+            return SpanStep
+        # Imported only here: an exam's scene has at most three surfaces, and creating the
+        # wider record costs a plain run about as much as the rest of this module.
+        from cgkit.algorithms.visible.scanline_wide import WideSpanStep
+        return WideSpanStep
 
 
 def surface_index(name: str) -> int:

@@ -274,7 +274,9 @@ ABUFFER = (COVERAGE_IGNORED, OPACITY_WEIGHT)
 """The A-buffer's slips, in the order tried."""
 
 
-_ORDER = re.compile(r"(\w+) first: (.*); then (\w+); then (\w+): (.*)")
+_ORDER = r"(\w+) first: (.*); then (\w+); then (\w+): (.*)"
+"""A traversal row's outcome (compiled, and cached by ``re``, only when a table is checked:
+every run of a method of this topic imports this module)."""
 _OTHER = {"front": "back", "back": "front"}
 
 
@@ -288,7 +290,7 @@ def _near_first(rows: Sequence[Row]) -> list[Row]:
     if not rows:
         return []
     top, rest = rows[0], rows[1:]
-    found = _ORDER.fullmatch(str(top.get("outcome", "")))
+    found = re.fullmatch(_ORDER, str(top.get("outcome", "")))
     if found is None or top.get("side") not in _OTHER:
         raise ValueError("not a traversal row")  # the eye on a line: no side to misread
     first, one, node, second, two = found.groups()

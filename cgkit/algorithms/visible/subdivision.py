@@ -42,9 +42,9 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 from cgkit.algorithms.visible.conventions import NEARER, closest, farthest, nearer, nearest
 from cgkit.algorithms.visible.scene import Surfaces, depth_at, grid_table, scene, shapes
@@ -68,7 +68,8 @@ MAX_SURFACES = 8
 RELATIONS = ("disjoint", "surrounding", "contained", "intersecting")
 
 
-def _relation(i: int) -> Any:
+def relation_column(i: int) -> Any:
+    """The column of how S``i`` relates to an area."""
     return column(f"S{i}", f"S_{i}", kind="text", aliases=(f"s{i}", f"relation{i}"),
                   meaning=f"how S{i} relates to the area: " + ", ".join(RELATIONS))
 
@@ -83,23 +84,11 @@ class AreaStep:
     area: Area = column("area (x_min, y_min, x_max, y_max)", r"\text{area}", kind="point",
                         aliases=("area", "region", "window", "square"),
                         meaning="the area tested")
-    s1: str = _relation(1)
-    s2: str | None = _relation(2)
+    s1: str = relation_column(1)
+    s2: str | None = relation_column(2)
     decision: str = column("decision", r"\text{decision}", kind="text",
                            aliases=("action", "result", "condition"),
                            meaning="the condition that finishes the area, or subdivide")
-
-
-@dataclass(frozen=True, slots=True)
-class WideAreaStep(AreaStep):
-    """An area of a scene of three or more surfaces: their relations too."""
-
-    s3: str | None = _relation(3)
-    s4: str | None = _relation(4)
-    s5: str | None = _relation(5)
-    s6: str | None = _relation(6)
-    s7: str | None = _relation(7)
-    s8: str | None = _relation(8)
 
 
 def corners(area: Area) -> list[Point]:
@@ -141,8 +130,7 @@ def quadrants(area: Area) -> list[Area]:
     return [(x0, ym, xm, y1), (xm, ym, x1, y1), (x0, y0, xm, ym), (xm, y0, x1, ym)]
 
 
-@dataclass(frozen=True, slots=True)
-class Areas:
+class Areas(NamedTuple):
     """Area subdivision's context: the surfaces, their projections and planes, the areas
     in the order they are visited (with their level) and the convention."""
 
@@ -155,11 +143,15 @@ class Areas:
     @property
     def record(self) -> type[AreaStep]:
         """The step record: two relation columns, or eight for a wider scene."""
-        return AreaStep if len(self.surfaces) <= 2 else WideAreaStep
+        if len(self.surfaces) <= 2:
+            return AreaStep
+        # Imported only here: an exam's scene has two surfaces, and creating the wider
+        # record costs a plain run about as much as the rest of this module.
+        from cgkit.algorithms.visible.subdivision_wide import WideAreaStep
+        return WideAreaStep
 
 
-@dataclass(frozen=True, slots=True)
-class Outcome:
+class Outcome(NamedTuple):
     """What is done with an area: its decision, the surface it is filled with (all of
     it, or with ``pixel`` only the pixel), and whether it is split."""
 
@@ -222,7 +214,7 @@ def subdivide_step(w: Areas, prev: AreaStep | None, k: int, work: Work) -> AreaS
     # One surface: the S2 column stays, empty.
     classes = [work(f"s{i + 1}", relation(i)) for i in range(max(n, 2))]
     decision = work("decision", lambda: decide(w, at, [str(c) for c in classes[:n]]).decision)
-    wide = MAX_SURFACES if w.record is WideAreaStep else 2
+    wide = 2 if w.record is AreaStep else MAX_SURFACES
     relations: dict[str, Any] = {f"s{i}": classes[i - 1] if i <= len(classes) else None
                                  for i in range(1, wide + 1)}
     return w.record(k=k, level=lvl, area=at, decision=decision, **relations)
@@ -290,7 +282,7 @@ def subdivide(surfaces: Surfaces, *,
         raise ParamError("SURFACES", f"at most {MAX_SURFACES} surfaces", len(surfaces))
     polys, planes = scene(surfaces, convex=True)
     w = Areas(tuple(polys), tuple(projection(s) for s in polys), tuple(planes), (), convention)
-    w = replace(w, visits=_visits(w, box, max_steps))
+    w = w._replace(visits=_visits(w, box, max_steps))
     return _trace(w, box, unfold(subdivide_step, w, len(w.visits)))
 
 
