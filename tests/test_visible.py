@@ -6,7 +6,7 @@ buffer only at equal depths); the back-face verdict is the sign of the
 projected signed area; Warnock's frame buffer equals the nearest surface at
 every pixel centre found by brute force; a ray–sphere hit lies on the sphere
 and its roots are numpy's; the exact overlap area of two projections is
-shapely's.
+shapely's, and the overlap test by signs alone agrees with it.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ from cgkit.algorithms.visible.zbuffer import depth_at, zbuffer
 from cgkit.commands.cli import cli
 from cgkit.core.conventions import HB
 from cgkit.core.errors import ParamError
-from cgkit.maths.overlap import overlap_area
+from cgkit.maths.overlap import overlap_area, overlaps
 from cgkit.maths.polygons import locate, signed_area
 from cgkit.maths.space import Polygon3, plane_of
 from tests.cliutil import assert_one_line_error
@@ -212,6 +212,21 @@ def test_overlap_area_is_shapelys(s1: Polygon3, s2: Polygon3) -> None:
     a, b = [v[:2] for v in s1], [v[:2] for v in s2]
     assert float(overlap_area(a, b)) == pytest.approx(Polygon(a).intersection(Polygon(b)).area,
                                                        abs=1e-9)
+
+
+@given(triangles, st.tuples(small, small, st.integers(min_value=1, max_value=4),
+                            st.integers(min_value=1, max_value=4)))
+def test_overlaps_by_signs_is_a_non_zero_overlap_area(s1: Polygon3,
+                                                      box: tuple[int, int, int, int]) -> None:
+    # Area subdivision's disjoint test against a rectangular area: the separating-axis
+    # answer is the clipped area's (and shapely's), touching edges and corners included.
+    from shapely.geometry import Polygon
+
+    x, y, w, h = box
+    tri, area = [v[:2] for v in s1], [(x, y), (x + w, y), (x + w, y + h), (x, y + h)]
+    shapely_area = Polygon(tri).intersection(Polygon(area)).area
+    assert overlaps(tri, area) == (overlap_area(tri, area) != 0) == (shapely_area > 1e-9)
+    assert overlaps(area, tri) == overlaps(tri, area)
 
 
 # -- checking a hand-worked table ----------------------------------------------------

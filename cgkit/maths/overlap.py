@@ -21,12 +21,12 @@ from collections.abc import Sequence
 from fractions import Fraction
 
 from cgkit.core.exact import Number, normalize
-from cgkit.maths.polygons import Point, cross, signed_area
+from cgkit.maths.polygons import Point, cross, signed_area, twice_area
 
 
 def ccw(poly: Sequence[Point]) -> list[Point]:
     """The vertices counter-clockwise."""
-    return list(poly) if signed_area(poly) > 0 else list(reversed(poly))
+    return list(poly) if twice_area(poly) > 0 else list(reversed(poly))
 
 
 def clip_convex(subject: Sequence[Point], clipper: Sequence[Point]) -> list[Point]:
@@ -54,3 +54,26 @@ def overlap_area(p: Sequence[Point], q: Sequence[Point]) -> Number:
     """Exact area of the intersection of two convex polygons (0 when they only touch)."""
     inter = clip_convex(p, q)
     return normalize(abs(Fraction(signed_area(inter)))) if len(inter) >= 3 else 0
+
+
+def overlaps(p: Sequence[Point], q: Sequence[Point]) -> bool:
+    """Do two convex polygons of non-zero area share a region of non-zero area?
+
+    The answer of ``overlap_area(p, q) != 0`` from signs alone, with no intersection
+    point made: the interiors are disjoint exactly when the line of some edge of one
+    polygon has the whole of the other on its outer side or on the line (the separating
+    axis theorem; touching is not overlapping).
+
+    Examples
+    --------
+    >>> tri = [(0, 0), (4, 0), (0, 4)]
+    >>> overlaps(tri, [(1, 1), (5, 1), (1, 5)]), overlaps(tri, [(2, 2), (4, 2), (4, 4)])
+    (True, False)
+    """
+    for ring, other in ((ccw(p), q), (ccw(q), p)):
+        for i, a in enumerate(ring):
+            b = ring[(i + 1) % len(ring)]
+            # A repeated vertex gives no edge, and no line to separate by.
+            if a != b and all(cross(a, b, v) <= 0 for v in other):
+                return False
+    return True

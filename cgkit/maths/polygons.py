@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from fractions import Fraction
+from itertools import chain
 from math import gcd
 
 from cgkit.core.exact import Number, NumberStyle, normalize
@@ -27,6 +28,7 @@ Point = tuple[Number, Number]
 """An exact point (x, y)."""
 
 _STYLE = NumberStyle()
+_INTEGERS, _RATIONALS = frozenset({int}), frozenset({int, Fraction})
 
 
 def point(x: Number, y: Number) -> Point:
@@ -61,6 +63,21 @@ def cross(o: Point, a: Point, b: Point) -> Number:
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
+def twice_area(poly: Sequence[Point]) -> Number:
+    """The shoelace sum, twice the signed area (its sign is the orientation; no division).
+
+    Examples
+    --------
+    >>> twice_area([(0, 0), (0, 2), (3, 0)])
+    -6
+    """
+    twice: Number = 0
+    for i, (x0, y0) in enumerate(poly):
+        x1, y1 = poly[(i + 1) % len(poly)]
+        twice += x0 * y1 - x1 * y0
+    return twice
+
+
 def signed_area(poly: Sequence[Point]) -> Number:
     """Shoelace area, positive for counter-clockwise vertices.
 
@@ -69,11 +86,7 @@ def signed_area(poly: Sequence[Point]) -> Number:
     >>> signed_area([(0, 0), (0, 2), (3, 0)])
     -3
     """
-    twice: Number = 0
-    for i, (x0, y0) in enumerate(poly):
-        x1, y1 = poly[(i + 1) % len(poly)]
-        twice += x0 * y1 - x1 * y0
-    return normalize(Fraction(twice) / 2)
+    return normalize(Fraction(twice_area(poly)) / 2)
 
 
 def is_convex(poly: Sequence[Point]) -> bool:
@@ -87,7 +100,7 @@ def is_convex(poly: Sequence[Point]) -> bool:
     n = len(poly)
     turns = {(c > 0) - (c < 0) for i in range(n)
              if (c := cross(poly[i], poly[(i + 1) % n], poly[(i + 2) % n]))}
-    return len(turns) == 1 and signed_area(poly) != 0
+    return len(turns) == 1 and twice_area(poly) != 0
 
 
 def area(polys: Sequence[Sequence[Point]]) -> Number:
@@ -134,29 +147,32 @@ def locate(p: Point, poly: Sequence[Point]) -> str:
     return "inside" if inside else "outside"
 
 
-def _on_integers(p: Point, poly: Sequence[Point]) -> tuple[Point, list[Point]] | None:
+def _on_integers(p: Point, poly: Sequence[Point]) -> tuple[Point, Sequence[Point]] | None:
     """``p`` and ``poly`` scaled to integers (by the common denominator: the test's answer
     does not change), or None when a coordinate is not rational."""
-    coords = [*p, *(c for v in poly for c in v)]
-    if not all(type(c) is int or type(c) is Fraction for c in coords):
+    # The coordinates' types are gathered by map (no Python-level loop): every point of
+    # a pixel grid is tested, and integers, the usual exam case, need nothing more.
+    kinds = {*map(type, p), *map(type, chain.from_iterable(poly))}
+    if kinds == _INTEGERS:
+        return p, poly
+    if not kinds <= _RATIONALS:
         return None
     scale = 1
-    for c in coords:
+    for c in chain(p, chain.from_iterable(poly)):
         if type(c) is Fraction and scale % c.denominator:
             scale = scale * c.denominator // gcd(scale, c.denominator)
-    ints = [int(c * scale) if type(c) is Fraction else c * scale for c in coords]
+    ints = [int(c * scale) for c in chain(p, chain.from_iterable(poly))]
     return (ints[0], ints[1]), [(ints[i], ints[i + 1]) for i in range(2, len(ints), 2)]
 
 
 def _locate_integers(p: Point, poly: Sequence[Point]) -> str:
     """:func:`locate` on integer coordinates, the crossing compared without dividing:
     a + (py − ay)(bx − ax)/(by − ay) > px  ⇔  (py − ay)(bx − ax) ≷ (px − ax)(by − ay)."""
-    n = len(poly)
     inside = False
     px, py = p
-    for i in range(n):
-        (ax, ay), (bx, by) = poly[i], poly[(i + 1) % n]
-        if (min(ax, bx) <= px <= max(ax, bx) and min(ay, by) <= py <= max(ay, by)
+    for (ax, ay), (bx, by) in zip(poly, (*poly[1:], *poly[:1]), strict=True):
+        # In the edge's box (chained comparisons: min and max are calls) and on its line.
+        if ((ax <= px <= bx or bx <= px <= ax) and (ay <= py <= by or by <= py <= ay)
                 and (bx - ax) * (py - ay) == (by - ay) * (px - ax)):
             return "boundary"
         if (ay > py) != (by > py):

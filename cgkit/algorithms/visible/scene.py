@@ -89,7 +89,13 @@ def depth_at(plane: Plane, x: Number, y: Number) -> Number:
     Fraction(5, 4)
     """
     a, b, c, d = plane
-    return normalize(Fraction(-a * x - b * y - d) / c)
+    top = -a * x - b * y - d
+    if type(top) is int and type(c) is int:
+        # An integer pixel's depth, asked at every pixel: one exact division, not two
+        # fractions made and reduced.
+        whole, rest = divmod(top, c)
+        return whole if rest == 0 else Fraction(top, c)
+    return normalize(Fraction(top) / c)
 
 
 def covered(poly: Polygon3, x: Number, y: Number) -> bool:

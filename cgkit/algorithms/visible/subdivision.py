@@ -58,7 +58,7 @@ from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, RASTER, algorithm
 from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Trace, check_length
-from cgkit.maths.overlap import overlap_area
+from cgkit.maths.overlap import overlaps
 from cgkit.maths.polygons import Point, locate
 from cgkit.maths.space import Plane, Polygon3, projection
 
@@ -114,7 +114,7 @@ def _classify(poly: tuple[Point, ...], area: Area) -> str:
     # Each area is classified again by the step function and by the frame it paints: the
     # exact overlap is worked out once per polygon and area.
     x0, y0, x1, y1 = area
-    if overlap_area(poly, corners(area)) == 0:
+    if not overlaps(poly, corners(area)):
         return "disjoint"
     if all(locate(c, list(poly)) != "outside" for c in corners(area)):
         return "surrounding"
@@ -299,9 +299,11 @@ def _fill(w: Areas, steps: Sequence[AreaStep]) -> tuple[dict[tuple[int, int], st
         if got.pixel:
             pixels = [(x0, y0)]
         else:
+            # Centre (x + ½, y + ½) in the projection ⇔ (2x + 1, 2y + 1) in it doubled:
+            # the same exact test on integers, with no fraction made per pixel.
+            doubled = [(2 * a, 2 * b) for a, b in w.flats[got.fill]]
             pixels = [(x, y) for x in range(x0, x1) for y in range(y0, y1)
-                      if locate((x + Fraction(1, 2), y + Fraction(1, 2)),
-                                w.flats[got.fill]) != "outside"]
+                      if locate((2 * x + 1, 2 * y + 1), doubled) != "outside"]
         for p in pixels:
             if p not in frame:
                 set_by[p] = st.k
