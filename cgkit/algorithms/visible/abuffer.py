@@ -132,9 +132,13 @@ def offsets(n: int) -> list[Fraction]:
 
 def mask_of(flat: Flat, x: int, y: int, n: int) -> tuple[bool, ...]:
     """Which samples of pixel (x, y) the projection covers, top row first, left to right."""
-    off = offsets(n)
-    return tuple(locate((x + dx, y + dy), list(flat)) != "outside"
-                 for dy in reversed(off) for dx in off)
+    # The offsets are (2i + 1 − n)/(2n): sample (x + dx, y + dy) is in the projection
+    # exactly when (2n·x + 2i + 1 − n, …) is in it scaled by 2n, a test on integers with
+    # no fraction made per sample.
+    steps = [2 * i + 1 - n for i in range(n)]
+    scaled = [(2 * n * a, 2 * n * b) for a, b in flat]
+    return tuple(locate((2 * n * x + dx, 2 * n * y + dy), scaled) != "outside"
+                 for dy in reversed(steps) for dx in steps)
 
 
 def mask_text(mask: Sequence[bool], n: int) -> str:
