@@ -54,10 +54,9 @@ The unit cube [−1, 1]³: a corner moves to ±5/9.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 from cgkit.algorithms.surface.mesh import (
     MESH,
@@ -73,6 +72,7 @@ from cgkit.algorithms.surface.mesh import (
     topology,
 )
 from cgkit.algorithms.surface.slips import CATMULL_CLARK
+from cgkit.algorithms.surface.view import cabinet
 from cgkit.core.exact import Number
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -112,8 +112,7 @@ Element = tuple[str, Any]
 """A table row's element: ``(FACE, j)``, ``(EDGE, (a, b))`` or ``(VERTEX, v)``."""
 
 
-@dataclass(frozen=True, slots=True)
-class Subdivision:
+class Subdivision(NamedTuple):
     """Catmull–Clark's context: the mesh, its adjacency and the elements in table order."""
 
     mesh: Mesh
@@ -310,12 +309,6 @@ def catmull_clark(mesh: Annotated[Mesh | str, MESH,
                            "points": [cabinet(s.point)], "step": row, "labels": [s.element],
                            "name": s.stage[:-1]} for row, s in enumerate(steps)]},
         group="stage", notes=tuple(notes), context=sub)
-
-
-def cabinet(p: Point) -> tuple[float, float]:
-    """Where a point is drawn: (x + z·cos 45°/2, y + z·sin 45°/2); 2D points as they are."""
-    z = float(p[2]) / 2 if len(p) == 3 else 0.0
-    return float(p[0]) + z * math.cos(math.pi / 4), float(p[1]) + z * math.sin(math.pi / 4)
 
 
 _STAGE_ROLES = {FACE: "viewport", EDGE: "focus", VERTEX: "result"}

@@ -52,13 +52,11 @@ One cell, only corner 0 inside: case 1, the three edges at corner 0.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
-from cgkit.algorithms.surface.catmull_clark import cabinet
 from cgkit.algorithms.surface.grids import (
-    VOLUME,
     Crossing,
     Placement,
     Point3,
@@ -68,71 +66,30 @@ from cgkit.algorithms.surface.grids import (
     crossings_table,
     grid_table,
     inside,
-    parse_volume,
     placement,
-    values_param,
 )
 from cgkit.algorithms.surface.slips import CUBES
+from cgkit.algorithms.surface.view import cabinet
+from cgkit.algorithms.surface.volumes import (
+    CORNERS,
+    EDGES,
+    UNIT,
+    Corner,
+    Values,
+    box_shapes,
+    cells,
+    corner,
+    volume_param,
+)
 from cgkit.core.exact import Number, NumberStyle
-from cgkit.core.kinds import POINT3, Real
+from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Trace, check_length
 
-CORNERS: tuple[tuple[int, int, int], ...] = (
-    (0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1))
-EDGES: tuple[tuple[int, int], ...] = (
-    (0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4),
-    (0, 4), (1, 5), (2, 6), (3, 7))
-
 _STYLE = NumberStyle("fractions")
-
-Values = Annotated[Volume | str, VOLUME,
-                   Arg("the grid: layers from z = 0 up, each with its rows from the top down, "
-                       "'V,V; V,V | V,V; V,V'")]
-"""The 3-D grid as marching cubes and tetrahedra take it."""
-
-
-Corner = Annotated[Point3 | None, POINT3,
-                   Arg("where grid point (0, 0, 0) is, X,Y,Z (default 0,0,0)")]
-UNIT = Placement((0, 0, 0), (1, 1, 1))
-"""The unit integer grid."""
-
-
-def volume_param(values: Volume | str, iso: Number | None) -> tuple[Volume, Number]:
-    """The grid and iso-value of a run, or the one-line error naming the bad one."""
-    return values_param(values, iso, Volume, parse_volume, VOLUME)
-
-
-def cells(volume: Volume) -> Iterator[Point3]:
-    """Every cell's corner 0, x fastest, then y, then z."""
-    nx, ny, nz = volume.size
-    for z in range(nz - 1):
-        for y in range(ny - 1):
-            for x in range(nx - 1):
-                yield x, y, z
-
-
-def corner(cell: Point3, c: int) -> Point3:
-    """The grid point of corner c of the cell."""
-    dx, dy, dz = CORNERS[c]
-    return cell[0] + dx, cell[1] + dy, cell[2] + dz
-
-
-def box_shapes(volume: Volume, iso: Number,
-               place: Placement = UNIT) -> list[dict[str, Any]]:
-    """The grid's box (grey) and its inside corners (blue) in the cabinet view."""
-    nx, ny, nz = volume.size
-    far = (nx - 1, ny - 1, nz - 1)
-    ends = [place.at(tuple(d * s for d, s in zip(CORNERS[c], far, strict=True)))
-            for c in range(8)]
-    up = [cabinet(place.at((x, y, z))) for z in range(nz) for y in range(ny) for x in range(nx)
-          if inside(volume.at((x, y, z)), iso)]
-    return [*({"role": "window", "kind": "segment", "points": [cabinet(ends[a]), cabinet(ends[b])]}
-              for a, b in EDGES),
-            {"role": "original", "kind": "point", "points": up}]
 
 
 @dataclass(frozen=True, slots=True)
@@ -157,8 +114,7 @@ class CubeStep:
     points: tuple[Point3, ...] = field(kw_only=True)  # not a column: the crossings in full
 
 
-@dataclass(frozen=True, slots=True)
-class Cubes:
+class Cubes(NamedTuple):
     """Marching cubes' context: the grid, the iso-value and the cells in table order."""
 
     volume: Volume
@@ -181,6 +137,7 @@ def cube_step(ctx: Cubes, prev: CubeStep | None, k: int, work: Work) -> CubeStep
 
     Examples
     --------
+    >>> from cgkit.algorithms.surface.grids import parse_volume
     >>> from cgkit.core.steps import PLAIN
     >>> cube_step(Cubes(parse_volume("3,0; 9,1 | 0,0; 0,0"), 4, ((0, 0, 0),)), None, 0,
     ...           PLAIN).edges

@@ -37,7 +37,7 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, Any, Generic, TypeVar, cast
+from typing import Annotated, Any, Generic, NamedTuple, TypeVar, cast
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize, parse_number
@@ -183,8 +183,7 @@ def grid_table(volume: Volume) -> Table:
 P = TypeVar("P", bound=tuple[Number, ...])
 
 
-@dataclass(frozen=True, slots=True)
-class Placement:
+class Placement(NamedTuple):
     """Where the grid stands: grid point p is at ``corner + p·spacing``, axis by axis.
 
     Examples

@@ -35,6 +35,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import NamedTuple
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize, parse_number
@@ -187,8 +188,7 @@ def mesh_of(value: Mesh | str) -> Mesh:
         raise ParamError("MESH", MESH.expected, value) from None
 
 
-@dataclass(frozen=True, slots=True)
-class Topology:
+class Topology(NamedTuple):
     """Which faces each edge lies on and which edges meet at each vertex."""
 
     edge_faces: dict[Edge, tuple[int, ...]]

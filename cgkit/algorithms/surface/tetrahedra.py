@@ -67,18 +67,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
-from cgkit.algorithms.surface.catmull_clark import cabinet
-from cgkit.algorithms.surface.cubes import (
-    UNIT,
-    Corner,
-    Values,
-    box_shapes,
-    cells,
-    corner,
-    volume_param,
-)
 from cgkit.algorithms.surface.grids import (
     Crossing,
     Placement,
@@ -92,6 +82,16 @@ from cgkit.algorithms.surface.grids import (
     placement,
 )
 from cgkit.algorithms.surface.slips import MARCHING_TETRAHEDRA
+from cgkit.algorithms.surface.view import cabinet
+from cgkit.algorithms.surface.volumes import (
+    UNIT,
+    Corner,
+    Values,
+    box_shapes,
+    cells,
+    corner,
+    volume_param,
+)
 from cgkit.core.exact import Number, NumberStyle
 from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
@@ -178,8 +178,7 @@ class TetStep:
     faces: tuple[Triangle, ...] = field(kw_only=True)  # not a column: the triangles
 
 
-@dataclass(frozen=True, slots=True)
-class Tetrahedra:
+class Tetrahedra(NamedTuple):
     """Marching tetrahedra's context: the grid, the iso-value, the (cell, T) of each row and
     where the grid stands."""
 
