@@ -21,7 +21,7 @@ from cgkit.algorithms.surface.catmull_clark import catmull_clark
 from cgkit.algorithms.surface.cubes import CORNERS, EDGES, marching_cubes
 from cgkit.algorithms.surface.implicit import Blob, contribution, metaball
 from cgkit.algorithms.surface.marching import marching_squares
-from cgkit.algorithms.surface.mesh import NAMED, Mesh, edge
+from cgkit.algorithms.surface.mesh import NAMED, Mesh, combine, edge
 from cgkit.algorithms.surface.tetrahedra import TETRAHEDRA, marching_tetrahedra
 from cgkit.check.compare import check
 from cgkit.commands.cli import cli
@@ -685,3 +685,19 @@ def test_a_lone_polygon_shares_no_edge() -> None:
 ])
 def test_bad_tables_name_their_option(args: list[str], name: str, runner: CliRunner) -> None:
     assert_one_line_error(runner, args, name)
+
+
+rationals = st.fractions(min_value=-8, max_value=8, max_denominator=12)
+
+
+@given(st.lists(st.tuples(rationals, st.tuples(rationals, rationals, rationals)), min_size=1,
+                max_size=6))
+def test_combine_over_one_denominator_is_the_sum_of_fraction_products(
+        terms: list[tuple[Fraction, tuple[Fraction, Fraction, Fraction]]]) -> None:
+    # The integer path of combine against the plain sum, value and type (int when whole).
+    given = [(int(w) if w.denominator == 1 else w, p) for w, p in terms]
+    expected = [sum((w * p[c] for w, p in terms), Fraction(0)) for c in range(3)]
+    got = combine(given)
+    assert list(got) == expected
+    assert [type(v) for v in got] == [int if v.denominator == 1 else Fraction
+                                      for v in expected]

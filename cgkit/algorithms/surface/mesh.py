@@ -35,7 +35,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import NamedTuple
+from typing import NamedTuple, cast
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize, parse_number
@@ -49,6 +49,7 @@ MAX_FACES = 64
 MAX_FACE_SIZE = 8
 
 _STYLE = NumberStyle("fractions")
+_RATIONALS = frozenset({int, Fraction})
 
 
 @dataclass(frozen=True, slots=True)
@@ -261,5 +262,17 @@ def mean(points: Sequence[Point]) -> Point:
 def combine(terms: Sequence[tuple[Number, Point]]) -> Point:
     """The exact linear combination Σ wᵢ·pᵢ of ``(weight, point)`` terms."""
     dim = len(terms[0][1])
-    return tuple(normalize(sum((Fraction(w) * Fraction(p[c]) for w, p in terms), Fraction(0)))
-                 for c in range(dim))
+    if not {type(v) for w, p in terms for v in (w, *p)} <= _RATIONALS:
+        return tuple(normalize(sum((Fraction(w) * Fraction(p[c]) for w, p in terms),
+                                   Fraction(0))) for c in range(dim))
+    # Over one common denominator in integers, reduced once: a subdivision sums thousands
+    # of terms, and a Fraction per product and per partial sum was most of its run.
+    rational = cast("Sequence[tuple[int | Fraction, Sequence[int | Fraction]]]", terms)
+    out = []
+    for c in range(dim):
+        num, den = 0, 1
+        for w, p in rational:
+            top, bottom = w.numerator * p[c].numerator, w.denominator * p[c].denominator
+            num, den = num * bottom + top * den, den * bottom
+        out.append(normalize(Fraction(num, den)))
+    return tuple(out)
