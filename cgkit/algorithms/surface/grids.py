@@ -268,8 +268,7 @@ def placement(dims: int, corner: Sequence[Number] | str | None,
     return Placement(at, step * dims if len(step) == 1 else step)
 
 
-@dataclass(frozen=True, slots=True)
-class Crossing(Generic[P]):
+class Crossing(NamedTuple, Generic[P]):
     """Where the iso-line (or surface) crosses one segment, walked from P₀ (value v₀) to P₁ (v₁).
 
     The points are those of the grid: (x, y) in marching squares, (x, y, z) in marching
