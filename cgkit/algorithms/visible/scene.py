@@ -98,9 +98,12 @@ def depth_at(plane: Plane, x: Number, y: Number) -> Number:
     return normalize(Fraction(top) / c)
 
 
-def covered(poly: Polygon3, x: Number, y: Number) -> bool:
-    """Is the point (x, y) inside the projection of ``poly`` or on its boundary?"""
-    return locate((x, y), projection(poly)) != "outside"
+def covered(flat: Sequence[tuple[Number, Number]], x: Number, y: Number) -> bool:
+    """Is the point (x, y) inside the projection ``flat`` of a surface or on its boundary?
+
+    The projection is the caller's, made once per surface, not once per pixel.
+    """
+    return locate((x, y), flat) != "outside"
 
 
 def ceil(v: Number) -> int:

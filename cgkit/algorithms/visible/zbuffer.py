@@ -75,7 +75,7 @@ from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, RASTER, algorithm
 from cgkit.core.steps import PLAIN, Work
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Constant, Trace, check_length
-from cgkit.maths.space import Plane, Polygon3
+from cgkit.maths.space import Plane, Polygon3, projection
 
 
 def _depth0(text: str) -> Number | str:
@@ -160,9 +160,10 @@ def scan(i: int, poly: Polygon3, box: tuple[int, int, int, int],
     xmin, ymin, xmax, ymax = box
     row = first
     above: tuple[int, int, int] | None = None  # first pixel (x, y, row) of the last line
+    flat = projection(poly)
     for y in range(ymax, ymin - 1, -1):
         last: int | None = None
-        for x in (x for x in range(xmin, xmax + 1) if covered(poly, x, y)):
+        for x in (x for x in range(xmin, xmax + 1) if covered(flat, x, y)):
             if last is not None:
                 dx: int | None = x - last
                 rule = ALONG[0] if dx == 1 else ALONG[1]
