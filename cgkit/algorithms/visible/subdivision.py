@@ -112,7 +112,8 @@ def classify(poly: Sequence[Point], area: Area) -> str:
 @functools.cache
 def _classify(poly: tuple[Point, ...], area: Area) -> str:
     # Each area is classified again by the step function and by the frame it paints: the
-    # exact overlap is worked out once per polygon and area.
+    # exact tests run once per polygon and area.  Disjoint is a zero-area overlap, asked by
+    # the separating axis (signs of cross products) rather than by clipping.
     x0, y0, x1, y1 = area
     if not overlaps(poly, corners(area)):
         return "disjoint"
