@@ -249,7 +249,8 @@ def fragments(conv: Convention, flats: Sequence[Flat], planes: Sequence[Plane], 
                                                             for i in masks])):
                 out.append(Fragment(y, x, i, share, n == 0))
                 # What the fragment lets through at its samples is seen by those behind.
-                share = tuple(t * Fraction(1 - alpha[i]) if b else t
+                through = Fraction(1 - alpha[i])
+                share = tuple(t * through if b else t
                               for t, b in zip(share, masks[i], strict=True))
             if masks and any(share):
                 out.append(Fragment(y, x, None, share, False))
