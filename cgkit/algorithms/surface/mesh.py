@@ -49,7 +49,6 @@ MAX_FACES = 64
 MAX_FACE_SIZE = 8
 
 _STYLE = NumberStyle("fractions")
-_RATIONALS = frozenset({int, Fraction})
 
 
 @dataclass(frozen=True, slots=True)
@@ -256,23 +255,30 @@ def mean(points: Sequence[Point]) -> Point:
     >>> mean([(0, 0, 1), (1, 0, 0), (0, 1, 0)])
     (Fraction(1, 3), Fraction(1, 3), Fraction(1, 3))
     """
-    return combine([(Fraction(1, len(points)), p) for p in points])
+    weight = Fraction(1, len(points))
+    return combine([(weight, p) for p in points])
 
 
 def combine(terms: Sequence[tuple[Number, Point]]) -> Point:
     """The exact linear combination Σ wᵢ·pᵢ of ``(weight, point)`` terms."""
-    dim = len(terms[0][1])
-    if not {type(v) for w, p in terms for v in (w, *p)} <= _RATIONALS:
+    try:
+        return _combine_rational(cast("Sequence[tuple[int | Fraction, Point]]", terms))
+    except AttributeError:  # a float has no numerator: the sum of fraction products
         return tuple(normalize(sum((Fraction(w) * Fraction(p[c]) for w, p in terms),
-                                   Fraction(0))) for c in range(dim))
-    # Over one common denominator in integers, reduced once: a subdivision sums thousands
-    # of terms, and a Fraction per product and per partial sum was most of its run.
-    rational = cast("Sequence[tuple[int | Fraction, Sequence[int | Fraction]]]", terms)
-    out = []
-    for c in range(dim):
+                                   Fraction(0))) for c in range(len(terms[0][1])))
+
+
+def _combine_rational(terms: Sequence[tuple[int | Fraction, Point]]) -> Point:
+    """:func:`combine` of integers and fractions over one common denominator in integers,
+    reduced once: a subdivision sums thousands of terms, and a Fraction per product and
+    per partial sum was most of its run."""
+    out: list[Number] = []
+    for c in range(len(terms[0][1])):
         num, den = 0, 1
-        for w, p in rational:
-            top, bottom = w.numerator * p[c].numerator, w.denominator * p[c].denominator
+        for w, p in terms:
+            v = cast("int | Fraction", p[c])
+            top, bottom = w.numerator * v.numerator, w.denominator * v.denominator
             num, den = num * bottom + top * den, den * bottom
-        out.append(normalize(Fraction(num, den)))
+        whole, rest = divmod(num, den)
+        out.append(whole if rest == 0 else Fraction(num, den))
     return tuple(out)
