@@ -35,6 +35,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import NamedTuple, cast
 
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize, parse_number
@@ -187,8 +188,7 @@ def mesh_of(value: Mesh | str) -> Mesh:
         raise ParamError("MESH", MESH.expected, value) from None
 
 
-@dataclass(frozen=True, slots=True)
-class Topology:
+class Topology(NamedTuple):
     """Which faces each edge lies on and which edges meet at each vertex."""
 
     edge_faces: dict[Edge, tuple[int, ...]]
@@ -255,11 +255,30 @@ def mean(points: Sequence[Point]) -> Point:
     >>> mean([(0, 0, 1), (1, 0, 0), (0, 1, 0)])
     (Fraction(1, 3), Fraction(1, 3), Fraction(1, 3))
     """
-    return combine([(Fraction(1, len(points)), p) for p in points])
+    weight = Fraction(1, len(points))
+    return combine([(weight, p) for p in points])
 
 
 def combine(terms: Sequence[tuple[Number, Point]]) -> Point:
     """The exact linear combination Σ wᵢ·pᵢ of ``(weight, point)`` terms."""
-    dim = len(terms[0][1])
-    return tuple(normalize(sum((Fraction(w) * Fraction(p[c]) for w, p in terms), Fraction(0)))
-                 for c in range(dim))
+    try:
+        return _combine_rational(cast("Sequence[tuple[int | Fraction, Point]]", terms))
+    except AttributeError:  # a float has no numerator: the sum of fraction products
+        return tuple(normalize(sum((Fraction(w) * Fraction(p[c]) for w, p in terms),
+                                   Fraction(0))) for c in range(len(terms[0][1])))
+
+
+def _combine_rational(terms: Sequence[tuple[int | Fraction, Point]]) -> Point:
+    """:func:`combine` of integers and fractions over one common denominator in integers,
+    reduced once: a subdivision sums thousands of terms, and a Fraction per product and
+    per partial sum was most of its run."""
+    out: list[Number] = []
+    for c in range(len(terms[0][1])):
+        num, den = 0, 1
+        for w, p in terms:
+            v = cast("int | Fraction", p[c])
+            top, bottom = w.numerator * v.numerator, w.denominator * v.denominator
+            num, den = num * bottom + top * den, den * bottom
+        whole, rest = divmod(num, den)
+        out.append(whole if rest == 0 else Fraction(num, den))
+    return tuple(out)

@@ -52,7 +52,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated
+from typing import Annotated, NamedTuple
 
 from cgkit.algorithms.visible.conventions import NEARER, nearest_first
 from cgkit.algorithms.visible.scene import (
@@ -60,6 +60,7 @@ from cgkit.algorithms.visible.scene import (
     depth_at,
     grid_table,
     pixel_box,
+    pixel_rows,
     plane_constants,
     scene,
     shapes,
@@ -77,7 +78,6 @@ from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Constant, Trace, check_length
 from cgkit.maths.polygons import locate
 from cgkit.maths.space import Plane, Polygon3, projection
-from cgkit.views.scene import pixel_rows
 
 MAX_SIDE = 16
 """Largest grid side in pixels."""
@@ -132,9 +132,13 @@ def offsets(n: int) -> list[Fraction]:
 
 def mask_of(flat: Flat, x: int, y: int, n: int) -> tuple[bool, ...]:
     """Which samples of pixel (x, y) the projection covers, top row first, left to right."""
-    off = offsets(n)
-    return tuple(locate((x + dx, y + dy), list(flat)) != "outside"
-                 for dy in reversed(off) for dx in off)
+    # The offsets are (2i + 1 − n)/(2n): sample (x + dx, y + dy) is in the projection
+    # exactly when (2n·x + 2i + 1 − n, …) is in it scaled by 2n, a test on integers with
+    # no fraction made per sample.
+    steps = [2 * i + 1 - n for i in range(n)]
+    scaled = [(2 * n * a, 2 * n * b) for a, b in flat]
+    return tuple(locate((2 * n * x + dx, 2 * n * y + dy), scaled) != "outside"
+                 for dy in reversed(steps) for dx in steps)
 
 
 def mask_text(mask: Sequence[bool], n: int) -> str:
@@ -163,8 +167,7 @@ def mask_bits(text: str, n: int) -> tuple[bool, ...]:
     return tuple(c == "1" for r in rows for c in r)
 
 
-@dataclass(frozen=True, slots=True)
-class Fragment:
+class Fragment(NamedTuple):
     """Where the resolve is at one row: the pixel, the fragment's surface (None: the
     background) and T, each sample's share still seen before the fragment."""
 
@@ -175,8 +178,7 @@ class Fragment:
     first: bool
 
 
-@dataclass(frozen=True, slots=True)
-class Resolve:
+class Resolve(NamedTuple):
     """The A-buffer's context: the projections and planes, the samples, each surface's
     intensity and opacity, the background, and the fragments in resolve order."""
 
@@ -247,7 +249,8 @@ def fragments(conv: Convention, flats: Sequence[Flat], planes: Sequence[Plane], 
                                                             for i in masks])):
                 out.append(Fragment(y, x, i, share, n == 0))
                 # What the fragment lets through at its samples is seen by those behind.
-                share = tuple(t * Fraction(1 - alpha[i]) if b else t
+                through = Fraction(1 - alpha[i])
+                share = tuple(t * through if b else t
                               for t, b in zip(share, masks[i], strict=True))
             if masks and any(share):
                 out.append(Fragment(y, x, None, share, False))

@@ -13,7 +13,7 @@ Decisions stated once
     is nearer (larger z: H&B 2nd ed., the default).  There is no depth
     buffer, so no initial depth.
     *Pixels* are the grid points (x, y) of the projections' bounding box (at
-    most :data:`~cgkit.algorithms.visible.zbuffer.MAX_SIDE` a side), so a
+    most :data:`~cgkit.algorithms.visible.scene.MAX_SIDE` a side), so a
     surface covers the same pixels as in the depth buffer (its closed
     projection).  Projections must be convex.
     *Edges, flags and spans*: see :mod:`cgkit.algorithms.visible.edges`; at
@@ -46,8 +46,8 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, NamedTuple
 
 from cgkit.algorithms.visible.conventions import NEARER, nearest
 from cgkit.algorithms.visible.edges import (
@@ -60,16 +60,17 @@ from cgkit.algorithms.visible.edges import (
     spans,
 )
 from cgkit.algorithms.visible.scene import (
+    MAX_SIDE,
     Surfaces,
     depth_at,
     grid_table,
     pixel_box,
+    pixel_rows,
     plane_constants,
     scene,
     shapes,
 )
 from cgkit.algorithms.visible.slips import SCANLINE
-from cgkit.algorithms.visible.zbuffer import MAX_SIDE
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number
@@ -78,13 +79,13 @@ from cgkit.core.registry import ANIMATED, RASTER, algorithm
 from cgkit.core.steps import PLAIN, Work
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Table, Trace, check_length
 from cgkit.maths.space import Plane, Polygon3
-from cgkit.views.scene import pixel_rows
 
 MAX_SURFACES = 8
 """Most surfaces: 26 vertex letters hold at most eight triangles."""
 
 
-def _z(i: int) -> Any:
+def depth_column(i: int) -> Any:
+    """The column of the depth of S``i`` at a span's first pixel."""
     return column(f"z(S{i})", f"z(S_{i})", aliases=(f"z{i}", f"zs{i}", f"z(s{i})"),
                   meaning=f"the depth of S{i} at the span's first pixel")
 
@@ -107,9 +108,9 @@ class SpanStep:
     flags: str = column("flags on", r"\text{flags on}", kind="text",
                         aliases=("flags", "flag", "on", "flagson"),
                         meaning="the surfaces whose flags are on along the span")
-    z1: Number | None = _z(1)  # noqa: RUF009 - column() made for one surface number
-    z2: Number | None = _z(2)  # noqa: RUF009
-    z3: Number | None = _z(3)  # noqa: RUF009
+    z1: Number | None = depth_column(1)  # noqa: RUF009 - column() made for one surface number
+    z2: Number | None = depth_column(2)  # noqa: RUF009
+    z3: Number | None = depth_column(3)  # noqa: RUF009
     rule: str = column("rule", r"\text{rule}", kind="text", aliases=("method", "how"),
                        meaning="how the surface is found: one flag, coherence or depths")
     visible: str = column("visible", r"\text{visible}", kind="text",
@@ -117,19 +118,7 @@ class SpanStep:
                           meaning="the surface entered for the whole span")
 
 
-@dataclass(frozen=True, slots=True)
-class WideSpanStep(SpanStep):
-    """A span of a scene of four or more surfaces: their depths too."""
-
-    z4: Number | None = _z(4)  # noqa: RUF009
-    z5: Number | None = _z(5)  # noqa: RUF009
-    z6: Number | None = _z(6)  # noqa: RUF009
-    z7: Number | None = _z(7)  # noqa: RUF009
-    z8: Number | None = _z(8)  # noqa: RUF009
-
-
-@dataclass(frozen=True, slots=True)
-class SpanScan:
+class SpanScan(NamedTuple):
     """The scan-line method's context: the planes, every span, the surface coherence keeps
     for each span (filled in as the spans are worked) and the convention."""
 
@@ -141,7 +130,12 @@ class SpanScan:
     @property
     def record(self) -> type[SpanStep]:
         """The step record: three depth columns, or eight for a wider scene."""
-        return SpanStep if len(self.planes) <= 3 else WideSpanStep
+        if len(self.planes) <= 3:
+            return SpanStep
+        # Imported only here: an exam's scene has at most three surfaces, and creating the
+        # wider record costs a plain run about as much as the rest of this module.
+        from cgkit.algorithms.visible.scanline_wide import WideSpanStep
+        return WideSpanStep
 
 
 def surface_index(name: str) -> int:
@@ -197,12 +191,12 @@ def _draw(s: SpanScan) -> tuple[SpanScan, tuple[SpanStep, ...]]:
     """Every span worked by :func:`scanline_step`, coherence keeping the surface the span
     of the line above was given."""
     kept: list[int | None] = []
-    s = replace(s, kept=kept)  # the step reads each span's entry, appended just before
+    s = s._replace(kept=kept)  # the step reads each span's entry, appended just before
     rows: list[SpanStep] = []
     for k, span in enumerate(s.spans):
         kept.append(None if span.same_as is None else surface_index(rows[span.same_as].visible))
         rows.append(scanline_step(s, rows[-1] if rows else None, k, PLAIN))
-    return replace(s, kept=tuple(kept)), tuple(rows)
+    return s._replace(kept=tuple(kept)), tuple(rows)
 
 
 def crossings(s: SpanScan, rows: Sequence[SpanStep]) -> list[tuple[int, int, int]]:

@@ -22,7 +22,7 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from fractions import Fraction
 from typing import Annotated, Any
 
@@ -42,6 +42,9 @@ from cgkit.maths.space import (
     surface_planes,
 )
 
+MAX_SIDE = 24
+"""Largest grid side in pixels of the depth buffer and the scan-line method (an exam grid is
+about 8 × 8)."""
 SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉"
 ROLES = ("original", "result", "viewport", "focus", "obstacle", "boundary")
 """The picture roles (colours) of S1, S2, …, repeating after six surfaces."""
@@ -85,12 +88,21 @@ def depth_at(plane: Plane, x: Number, y: Number) -> Number:
     Fraction(5, 4)
     """
     a, b, c, d = plane
-    return normalize(Fraction(-a * x - b * y - d) / c)
+    top = -a * x - b * y - d
+    if type(top) is int and type(c) is int:
+        # An integer pixel's depth, asked at every pixel: one exact division, not two
+        # fractions made and reduced.
+        whole, rest = divmod(top, c)
+        return whole if rest == 0 else Fraction(top, c)
+    return normalize(Fraction(top) / c)
 
 
-def covered(poly: Polygon3, x: Number, y: Number) -> bool:
-    """Is the point (x, y) inside the projection of ``poly`` or on its boundary?"""
-    return locate((x, y), projection(poly)) != "outside"
+def covered(flat: Sequence[tuple[Number, Number]], x: Number, y: Number) -> bool:
+    """Is the point (x, y) inside the projection ``flat`` of a surface or on its boundary?
+
+    The projection is the caller's, made once per surface, not once per pixel.
+    """
+    return locate((x, y), flat) != "outside"
 
 
 def ceil(v: Number) -> int:
@@ -159,3 +171,21 @@ def grid_table(key: str, title: str, xs: range, ys: range, data: Sequence[Sequen
     return Table(key, title, cols,
                  tuple({"y": y, **{f"x{x}": v for x, v in zip(xs, r, strict=True)}}
                        for y, r in zip(ys, data, strict=True)))
+
+
+def pixel_rows(pixels: Iterable[tuple[int, int]],
+               marks: Iterable[tuple[tuple[int, int], int]]) -> list[int | None]:
+    """``pixel_steps`` for ``pixels`` in their own order: each one's first row in ``marks``.
+
+    The rule of :func:`cgkit.views.scene.pixel_rows`, written here because importing that
+    view module would create its picture record on every run of these methods.
+
+    Examples
+    --------
+    >>> pixel_rows([(1, 0), (0, 0)], [((0, 0), 0), ((1, 0), 2), ((0, 0), 3)])
+    [2, 0]
+    """
+    first: dict[tuple[int, int], int] = {}
+    for pixel, row in marks:
+        first.setdefault(pixel, row)
+    return [first.get(p) for p in pixels]
