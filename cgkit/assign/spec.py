@@ -47,7 +47,7 @@ from __future__ import annotations
 import re
 import tomllib
 from collections.abc import Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -103,7 +103,7 @@ class Question:
 
     def policy(self) -> Policy:
         """How a table answer is graded: the grading keys, ``pin`` and ``points``."""
-        return replace(self.grading, pinned=self.pinned, max_score=self.points)
+        return self.grading._replace(pinned=self.pinned, max_score=self.points)
 
 
 @dataclass(frozen=True)

@@ -14,8 +14,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.check.headings import HeadingMap
 from cgkit.check.headings import candidates as candidates  # re-exported for callers
@@ -28,8 +27,7 @@ from cgkit.core.exact import Number
 from cgkit.core.trace import Column, Trace
 
 
-@dataclass(frozen=True, slots=True)
-class SubmittedRow:
+class SubmittedRow(NamedTuple):
     """One submitted row: values by trace column key (None = left blank)."""
 
     line: int

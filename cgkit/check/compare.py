@@ -35,10 +35,9 @@ question requires it (``Policy.required``, a spec's ``required`` key).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.check.cells import match, near_miss
 from cgkit.check.columns import candidates
@@ -60,8 +59,7 @@ PIXELS = frozenset({"x", "y"})
 """What ``pixels-only`` grades: the pixel plotted."""
 
 
-@dataclass(frozen=True, slots=True)
-class Policy:
+class Policy(NamedTuple):
     """How a check is scored.
 
     ``accuracy_weight`` is the share of marks for cells equal to the
@@ -80,9 +78,9 @@ class Policy:
 
     accuracy_weight: Fraction = Fraction(1, 2)
     accept_equivalent: bool = True
-    pinned: frozenset[str] = field(default_factory=frozenset)
+    pinned: frozenset[str] = frozenset()
     max_score: Fraction | int = 1
-    required: frozenset[str] = field(default_factory=frozenset)
+    required: frozenset[str] = frozenset()
     graded: frozenset[str] | None = None
     places: int = DEFAULT_PLACES
     tolerance: Fraction | None = None
@@ -165,8 +163,7 @@ def score(cells: Sequence[Cell], policy: Policy) -> Fraction:
     return (w * Fraction(correct, total) + (1 - w) * Fraction(method, total)) * policy.max_score
 
 
-@dataclass(frozen=True, slots=True)
-class Alternative:
+class Alternative(NamedTuple):
     """The same algorithm under another convention (or from the other endpoint)."""
 
     name: str
@@ -309,7 +306,7 @@ def _check_table(alg: Algorithm[...], trace: Trace, table: RawTable,
                          (*mapping.ignored, *not_asked), not_written)
     if chosen.further:
         return report  # the named mistakes are the step table's
-    return replace(report, diagnoses=tuple(diagnose(alg, report, canon, rows)))
+    return report._replace(diagnoses=tuple(diagnose(alg, report, canon, rows)))
 
 
 def _detected(alt: Alternative, policy: Policy) -> dict[str, Any]:

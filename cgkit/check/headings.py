@@ -29,7 +29,7 @@ import functools
 import itertools
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from cgkit.check.submission import RawTable, SubmissionError
 from cgkit.core.trace import Column, Trace
@@ -103,8 +103,7 @@ def undecorate(normal: str) -> str:
     return normal if not stripped or stripped.endswith(("round", "floor", "ceil")) else stripped
 
 
-@dataclass(frozen=True, slots=True)
-class HeadingMap:
+class HeadingMap(NamedTuple):
     """Where each trace column is in the submission, and how that was decided."""
 
     single: Mapping[str, int]

@@ -28,9 +28,8 @@ import contextvars
 import math
 import re
 from collections.abc import Iterator
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.core.exact import Number, NumberStyle, parse_number
 
@@ -41,8 +40,7 @@ DEFAULT_PLACES = 2
 """Fewest decimal places a rounded decimal needs, unless a question says otherwise."""
 
 
-@dataclass(frozen=True, slots=True)
-class Rules:
+class Rules(NamedTuple):
     """How close a written number must be: ``places`` at least, or within ``tolerance``."""
 
     places: int = DEFAULT_PLACES

@@ -16,8 +16,7 @@ import itertools
 import keyword
 import re
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from cgkit.check.cells import match
 from cgkit.check.columns import SubmittedRow, read_rows
@@ -27,8 +26,7 @@ from cgkit.check.submission import RawTable, SubmissionError
 from cgkit.core.trace import Table, Trace
 
 
-@dataclass(frozen=True, slots=True)
-class Canonical:
+class Canonical(NamedTuple):
     """The student's table rearranged into the trace's row layout."""
 
     rows: tuple[dict[str, Any], ...]
@@ -94,8 +92,7 @@ def exact(canon: Canonical, steps: Sequence[Mapping[str, Any]], keys: Sequence[s
     return len(canon.rows) == len(steps) and matches(canon, steps, keys) == len(steps) * len(keys)
 
 
-@dataclass(frozen=True)
-class Reading:
+class Reading(NamedTuple):
     """One way of reading the submission: which table, which headings, which frame and rows.
 
     ``further`` is set when the submission is one of the trace's further

@@ -8,12 +8,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from cgkit.check.cells import Written
 from cgkit.core.exact import NumberStyle, to_json
-from cgkit.core.result import TestResult, status_for
 from cgkit.core.trace import Expr, Trace
+
+if TYPE_CHECKING:
+    from cgkit.core.result import TestResult
 
 VERDICTS = ("correct", "ecf", "wrong", "missing", "extra")
 """``ecf``: wrong against the reference but what the method gives from the
@@ -61,8 +63,7 @@ class Cell:
                 "note": self.note or None, "reason": self.reason or None}
 
 
-@dataclass(frozen=True, slots=True)
-class Diagnosis:
+class Diagnosis(NamedTuple):
     """A named mistake (or convention) recognised in the submission."""
 
     code: str
@@ -74,8 +75,7 @@ class Diagnosis:
         return {"code": self.code, "title": self.title, "message": self.message}
 
 
-@dataclass(frozen=True)
-class CheckReport:
+class CheckReport(NamedTuple):
     """Everything the checker found.
 
     ``score`` is a fraction of ``max_score``; ``graded_against`` is the trace
@@ -185,6 +185,10 @@ class CheckReport:
 
     def to_result(self, name: str, visibility: str = "visible") -> TestResult:
         """This check as one graded item for the grader writers."""
+        # Imported here: a student's --check never makes a graded item, and the
+        # two result dataclasses cost about 9 M instructions to define.
+        from cgkit.core.result import TestResult, status_for
+
         return TestResult(name, self.score, self.max_score,
                           status_for(self.score, self.max_score), self.feedback(),
                           visibility=visibility, tags=tuple(d.code for d in self.diagnoses),

@@ -24,8 +24,8 @@ import csv
 import io
 import itertools
 import re
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 from cgkit.check.files import StudentFileError, StudentFileTooLarge, read_student_file
 from cgkit.core.errors import CgkitError
@@ -47,8 +47,7 @@ class SubmissionError(CgkitError):
     """A submission that cannot be read as a table."""
 
 
-@dataclass(frozen=True, slots=True)
-class RawTable:
+class RawTable(NamedTuple):
     """A table as typed: headings and rows of cell text, plus what was assumed."""
 
     headers: tuple[str, ...]
