@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Sequence
 from fractions import Fraction
 from typing import NamedTuple, TypeAlias
 
@@ -105,6 +106,32 @@ class NumberStyle(NamedTuple):
                 digits += 1
             return _decimal(v, digits)
         return f"{v.numerator}/{v.denominator}"
+
+
+EXACT = NumberStyle()
+"""The exact spelling the algorithms' titles and notes use (``2.5``, ``-1/3``)."""
+
+
+def spell_number(v: Number | None) -> str:
+    """One value as a title or note writes it, exactly (:data:`EXACT`).
+
+    Examples
+    --------
+    >>> spell_number(Fraction(5, 2)), spell_number(Fraction(-1, 3)), spell_number(None)
+    ('2.5', '-1/3', '')
+    """
+    return EXACT.format(v)
+
+
+def spell_point(p: Sequence[Number]) -> str:
+    """A point as a title or note writes it, each coordinate exactly.
+
+    Examples
+    --------
+    >>> spell_point((Fraction(5, 2), Fraction(-1, 3))), spell_point((1, 2, 3))
+    ('(2.5, -1/3)', '(1, 2, 3)')
+    """
+    return "(" + ", ".join(EXACT.format(c) for c in p) + ")"
 
 
 FLOAT_NOTE = "Values that are not exact (floats) are rounded to {places} decimal places."

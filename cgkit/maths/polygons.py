@@ -22,12 +22,11 @@ from fractions import Fraction
 from itertools import chain
 from math import gcd
 
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 
 Point = tuple[Number, Number]
 """An exact point (x, y)."""
 
-_STYLE = NumberStyle()
 _INTEGERS, _RATIONALS = frozenset({int}), frozenset({int, Fraction})
 
 
@@ -44,7 +43,7 @@ def point(x: Number, y: Number) -> Point:
 
 def number_text(v: Number) -> str:
     """A coordinate as exams write it (``10``, ``2.5``, ``29/11``)."""
-    return _STYLE.format(v)
+    return EXACT.format(v)
 
 
 def text(p: Point) -> str:
@@ -55,7 +54,7 @@ def text(p: Point) -> str:
     >>> text((10, Fraction(29, 11)))
     '(10, 29/11)'
     """
-    return f"({_STYLE.format(p[0])}, {_STYLE.format(p[1])})"
+    return f"({EXACT.format(p[0])}, {EXACT.format(p[1])})"
 
 
 def cross(o: Point, a: Point, b: Point) -> Number:

@@ -41,7 +41,7 @@ from typing import Annotated, Any
 
 from cgkit.algorithms.animate.slips import INBETWEEN
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import Number, normalize, spell_point
 from cgkit.core.kinds import POSITIVE, ExactPoint, Kind, Positive
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -70,7 +70,6 @@ def _timing(text: str) -> str:
 
 TIMING = Kind("timing", "|".join(TIMINGS), "one of " + ", ".join(TIMINGS), _timing)
 
-_STYLE = NumberStyle()
 
 
 @dataclass(frozen=True, slots=True)
@@ -244,7 +243,7 @@ def inbetween(p0: Annotated[ExactPoint, Arg("the point X,Y in the first key fram
         notes.append("Where cos θ_j or sin θ_j is irrational (cos 30° = √3/2), t_j and the "
                      "position are floats.")
     return Trace.of(
-        f"In-betweens {_pt(p0)} → {_pt(p1)}: n = {frames}, {timing}",
+        f"In-betweens {spell_point(p0)} → {spell_point(p1)}: n = {frames}, {timing}",
         {"p0": p0, "p1": p1, "frames": frames, "timing": timing},
         constants=_constants(ctx), columns=shown, steps=steps,
         result={"frames": positions, "t": [s.t for s in steps], "shapes": _shapes(positions),
@@ -253,9 +252,6 @@ def inbetween(p0: Annotated[ExactPoint, Arg("the point X,Y in the first key fram
                            "labels": [s.frame]} for row, s in enumerate(steps)]},
         notes=tuple(notes), context=ctx)
 
-
-def _pt(p: Point) -> str:
-    return "(" + ", ".join(_STYLE.format(c) for c in p) + ")"
 
 
 def _shapes(positions: list[Point]) -> list[dict[str, Any]]:

@@ -67,7 +67,7 @@ from cgkit.algorithms.antialias.coverage import (
 )
 from cgkit.algorithms.antialias.slips import SUPERSAMPLE
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import Kind, Positive, parse_image, spell_image
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -108,7 +108,6 @@ MASK = Kind("mask", "'W W; W W'",
             f"most {MAX_N}×{MAX_N}, weights >= 0 and not all 0)", parse_mask, spell_image,
             show=_show_mask, matrix=True)
 
-_STYLE = NumberStyle()
 
 PIXEL_X = ("xk", "pixelx", "xpixel")
 PIXEL_Y = ("yk", "pixely", "ypixel")
@@ -336,7 +335,7 @@ def _total_constant(n: int, weights: Weights, total: Number, binomial: bool) -> 
 
 def _mask_table(weights: Weights, total: Number) -> Table:
     """The mask as given (or the binomial one), row by row, top row first."""
-    return Table("mask", f"Weighted mask, ΣW = {_STYLE.format(total)}",
+    return Table("mask", f"Weighted mask, ΣW = {EXACT.format(total)}",
                  (Column("b", "row", r"\text{row}"),
                   Column("weights", "weights", r"\text{weights}", "matrix")),
                  tuple({"b": b, "weights": row} for b, row in enumerate(weights)))

@@ -39,13 +39,12 @@ from cgkit.algorithms.curve.poly import (
     times,
     trim,
 )
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.trace import Column, Expr, Table
 
 SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 """Digits as subscripts (``B₁,₃``)."""
 
-_STYLE = NumberStyle()
 
 
 def bernstein(n: int, k: int, t: Number) -> Number:
@@ -208,4 +207,4 @@ def weighted_table(k: int, t: Number, pts: Sequence[Vec], weights: Sequence[Numb
                Column("b", "B_{k,n}(t)", "B_{k,n}(t)"),
                Column("p", "Pₖ", "P_k", "point"),
                Column("w", "B_{k,n}(t)·Pₖ", r"B_{k,n}(t)\,P_k", "point"))
-    return Table(f"weighted_{k}", f"C(t) at t = {_STYLE.format(t)}", columns, tuple(rows))
+    return Table(f"weighted_{k}", f"C(t) at t = {EXACT.format(t)}", columns, tuple(rows))

@@ -65,7 +65,7 @@ from cgkit.algorithms.curve.poly import (
 )
 from cgkit.algorithms.curve.slips import BEZIER, DECASTELJAU
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import Number, normalize, spell_number, spell_point
 from cgkit.core.kinds import Numbers, Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -76,14 +76,7 @@ from cgkit.core.trace import DEFAULT_MAX_STEPS, Constant, Expr, Trace, check_len
 if TYPE_CHECKING:
     from cgkit.algorithms.curve.casteljau import CasteljauStep, Triangle
 
-_STYLE = NumberStyle()
 
-def _text(v: Number) -> str:
-    return _STYLE.format(v)
-
-
-def _pt(p: Vec) -> str:
-    return f"({_text(p[0])}, {_text(p[1])})"
 
 
 @functools.cache
@@ -179,12 +172,12 @@ def bezier(points: Control, *,
     m_b, m_g = matrix.rows[0]["value"], matrix.rows[2]["value"]  # M_B and M_B·G, worked out once
     notes = ["C(t) = Σₖ B_{k,n}(t)·Pₖ; the blending values of each row add up to 1, so C(t) "
              "lies in the convex hull of the control points.",
-             f"C(0) = P₀ = {_pt(pts[0])} and C(1) = Pₙ = {_pt(pts[-1])} (endpoint "
+             f"C(0) = P₀ = {spell_point(pts[0])} and C(1) = Pₙ = {spell_point(pts[-1])} (endpoint "
              "interpolation).",
              f"Matrix form: C(t) = {powers_text(n)}·M_B·G; T·M_B is the row of Bernstein "
              "values and M_B·G the coefficients of the powers of t."]
     return Trace.of(
-        f"Bézier curve of degree {n}: " + " ".join(_pt(p) for p in pts),
+        f"Bézier curve of degree {n}: " + " ".join(spell_point(p) for p in pts),
         {"points": pts, "t": ts},
         constants=(Constant("n", "n", "n", "number of control points − 1", n,
                             Expr("{m} − 1", (("m", n + 1),)), note="the degree"),),
@@ -193,7 +186,7 @@ def bezier(points: Control, *,
                 "basis_matrix": m_b, "coefficients": m_g,
                 "matrix_points": [r["point"] for r in matrix_points.rows],
                 "shapes": shapes(pts, polyline(power_form(pts), 0, 1, 24), curve_points,
-                                 [f"t = {_text(v)}" for v in ts])},
+                                 [f"t = {spell_number(v)}" for v in ts])},
         tables=(bernstein_table(n), *weighted, matrix, matrix_points),
         notes=tuple(notes), context=ctx)
 
@@ -253,7 +246,7 @@ def decasteljau(points: Control, *, t: Annotated[Real, Arg("the parameter t from
     c = tri.levels[-1][0]
     left, right = halves(tri)
     return Trace.of(
-        f"de Casteljau at t = {_text(tt)}: " + " ".join(_pt(p) for p in pts),
+        f"de Casteljau at t = {spell_number(tt)}: " + " ".join(spell_point(p) for p in pts),
         {"points": pts, "t": tt},
         constants=(Constant("n", "n", "n", "number of control points − 1", n,
                             Expr("{m} − 1", (("m", n + 1),)), note="the degree: n levels"),
@@ -269,5 +262,6 @@ def decasteljau(points: Control, *, t: Annotated[Real, Arg("the parameter t from
                            "name": "point computed in its row"}
                           for s in steps if s.level > 0]},
         tables=(left, right), group="level",
-        notes=(f"C({_text(tt)}) = P_0^({n}) = {_pt(c)}, the same point as the Bernstein form.",),
+        notes=(f"C({spell_number(tt)}) = P_0^({n}) = {spell_point(c)}, "
+               "the same point as the Bernstein form.",),
         context=tri)

@@ -73,19 +73,11 @@ from cgkit.algorithms.curve.poly import (
 )
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import Number, normalize, spell_number
 from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
 from cgkit.core.registry import FIGURE, algorithm
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Constant, Expr, Table, Trace, check_length
-
-_STYLE = NumberStyle()
-
-
-def _text(v: Number) -> str:
-    return _STYLE.format(v)
-
-
 
 
 @algorithm("curve", "bspline", "B-spline (Cox–de Boor)",
@@ -141,8 +133,8 @@ def bspline(points: Control, *,
     u_knots = knot_vector(knots, n, k, convention)
     check_length(k * (n + k), max_steps)
     if u is None or not u_knots[0] <= u <= u_knots[-1]:
-        raise ParamError("--u", f"a parameter u from {_text(u_knots[0])} to "
-                         f"{_text(u_knots[-1])}", "nothing" if u is None else u)
+        raise ParamError("--u", f"a parameter u from {spell_number(u_knots[0])} to "
+                         f"{spell_number(u_knots[-1])}", "nothing" if u is None else u)
     u = normalize(Fraction(u))
     basis, steps = basis_rows(Basis(u_knots, n, k, u, convention))
     top = list(basis.levels[-1])
@@ -154,7 +146,7 @@ def bspline(points: Control, *,
         curve += [vpoly_eval(poly, between(a, b, j, 8)) for j in range(9)]
     (name, value), = given.items()
     return Trace.of(
-        f"B-spline of order {k} (degree {k - 1}) at u = {_text(u)}",
+        f"B-spline of order {k} (degree {k - 1}) at u = {spell_number(u)}",
         {"points": pts, name: value, "knots": knots, "u": u},
         constants=_constants(n, k, u_knots, convention),
         columns=headings(convention), steps=steps,
@@ -186,16 +178,17 @@ def _notes(basis: Basis, pts: Sequence[Vec], point: Vec | None, name: str,
     top = basis.levels[-1]
     notes = [recursion_note(basis.conv)]
     if point is not None:
-        notes.append(f"P({_text(u)}) = Σ N_i,d(u)·P_i = ({_text(point[0])}, "
-                     f"{_text(point[1])}); the N_i,d({_text(u)}) add up to "
-                     f"{_text(normalize(sum(Fraction(v) for v in top)))}.")
+        notes.append(f"P({spell_number(u)}) = Σ N_i,d(u)·P_i = ({spell_number(point[0])}, "
+                     f"{spell_number(point[1])}); the N_i,d({spell_number(u)}) add up to "
+                     f"{spell_number(normalize(sum(Fraction(v) for v in top)))}.")
     else:
-        notes.append(f"u = {_text(u)} is outside the domain [{_text(lo)}, {_text(hi)}]: the "
-                     "basis values do not add up to 1 there, so P(u) is no curve point.")
+        notes.append(f"u = {spell_number(u)} is outside the domain "
+                     f"[{spell_number(lo)}, {spell_number(hi)}]: the basis values do not add up "
+                     "to 1 there, so P(u) is no curve point.")
     if u == hi:
-        notes.append(f"u = u_{n + 1} = {_text(u)} is the end of the domain: the last non-empty "
-                     f"span [u_{last_span(t, n)}, u_{last_span(t, n) + 1}] counts as "
-                     "closed, else every N_i,1 would be 0 (mistake 12).")
+        notes.append(f"u = u_{n + 1} = {spell_number(u)} is the end of the domain: "
+                     f"the last non-empty span [u_{last_span(t, n)}, u_{last_span(t, n) + 1}] "
+                     "counts as closed, else every N_i,1 would be 0 (mistake 12).")
     if basis.conv[BSPLINE_D] == "degree":
         notes.append(f"d = {value} is the degree (order {k}); levels are numbered by degree p."
                      if name == "d" else

@@ -62,7 +62,7 @@ from cgkit.algorithms.curve.poly import (
     u_parameters,
     vpoly_eval,
 )
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize, spell_point
 from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -70,12 +70,8 @@ from cgkit.core.registry import ANIMATED, FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Constant, Expr, Table, Trace, check_length
 
-_STYLE = NumberStyle()
 _WEIGHS = ("P_k−1", "P_k", "P_k+1", "P_k+2")
 
-
-def _pt(p: Vec) -> str:
-    return f"({_STYLE.format(p[0])}, {_STYLE.format(p[1])})"
 
 
 def matrix(s: Number) -> tuple[tuple[Number, ...], ...]:
@@ -253,7 +249,7 @@ def spline_trace(points: Sequence[Vec], tension: Number, u: Sequence[Number] | N
     segments = [{"k": k, "from": pts[k], "to": pts[k + 1], "tangents": tangents(pts, k, s),
                  "x": polys[k][0], "y": polys[k][1]} for k in segs]
     return Trace.of(
-        f"{name}, tension {_STYLE.format(t)}: " + " ".join(_pt(p) for p in pts),
+        f"{name}, tension {EXACT.format(t)}: " + " ".join(spell_point(p) for p in pts),
         {"points": pts, "tension": t, "u": us},
         constants=(Constant("t", "t", "t", "", t, note="the tension"),
                    Constant("s", "s", "s", "(1 − t)/2", s, Expr("(1 − {t})/2", (("t", t),))),
@@ -264,7 +260,7 @@ def spline_trace(points: Sequence[Vec], tension: Number, u: Sequence[Number] | N
         result={"points": marks, "s": s, "basis_matrix": matrix(s), "segments": segments,
                 "pixels": [],
                 "shapes": shapes(pts, curve, marks, [f"k = {st.segment}, u = "
-                                                     f"{_STYLE.format(st.u)}" for st in steps])},
+                                                     f"{EXACT.format(st.u)}" for st in steps])},
         tables=(_matrix_table(s), _basis_table(s), _tangent_table(segments),
                 _power_table(segments)),
         group="segment",
@@ -280,7 +276,7 @@ def _matrix_table(s: Number) -> Table:
                 "[0, 1, 0, 0]")
     rows = tuple({"row": f"u^{3 - i}", "formula": f, "value": r}
                  for i, (f, r) in enumerate(zip(symbolic, matrix(s), strict=True)))
-    return Table("matrix", f"Cardinal matrix M_C (s = {_STYLE.format(s)})",
+    return Table("matrix", f"Cardinal matrix M_C (s = {EXACT.format(s)})",
                  (Column("row", "row of M_C", r"\text{row of } M_C", "text"),
                   Column("formula", "formula", r"\text{formula}", "text"),
                   Column("value", "value", r"\text{value}", "point")), rows)

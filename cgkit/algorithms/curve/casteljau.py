@@ -22,16 +22,10 @@ from typing import Any, NamedTuple
 
 from cgkit.algorithms.curve.bernstein import power_form
 from cgkit.algorithms.curve.poly import Vec, lerp, polyline, shapes
-from cgkit.core.exact import Number, NumberStyle
+from cgkit.core.exact import Number, spell_number
 from cgkit.core.records import column
 from cgkit.core.steps import PLAIN, Work
 from cgkit.core.trace import Column, Table
-
-_STYLE = NumberStyle()
-
-
-def _text(v: Number) -> str:
-    return _STYLE.format(v)
 
 
 @dataclass(frozen=True, slots=True)
@@ -114,7 +108,7 @@ def casteljau_shapes(tri: Triangle, steps: Sequence[CasteljauStep]) -> list[dict
     """The control polygon, the curve, C(t) and each construction segment from its row."""
     c = tri.levels[-1][0]
     picture = shapes(tri.points, polyline(power_form(tri.points), 0, 1, 24), [c])
-    picture[-1] |= {"step": len(steps) - 1, "labels": [f"C({_text(tri.t)})"]}
+    picture[-1] |= {"step": len(steps) - 1, "labels": [f"C({spell_number(tri.t)})"]}
     # A construction segment appears with the row of its second point.
     row_of = {(s.level, s.i): s.k for s in steps}
     picture += [{"role": "window", "kind": "segment", "points": [a, b],
@@ -125,7 +119,7 @@ def casteljau_shapes(tri: Triangle, steps: Sequence[CasteljauStep]) -> list[dict
 
 
 def halves(tri: Triangle) -> tuple[Table, Table]:
-    tt = _text(tri.t)
+    tt = spell_number(tri.t)
     left = [lv[0] for lv in tri.levels]
     right = [lv[-1] for lv in reversed(tri.levels)]
     sub_columns = (Column("j", "j", "j"), Column("point", "control point", r"\text{control point}",

@@ -59,7 +59,7 @@ from cgkit.algorithms.curve.poly import (
 )
 from cgkit.algorithms.curve.slips import CONTINUITY
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize, spell_point
 from cgkit.core.kinds import EXACT_POINT, Kind, Real, choice, listing
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -67,7 +67,6 @@ from cgkit.core.registry import FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import Column, Constant, Table, Trace
 
-_STYLE = NumberStyle()
 Curve = tuple[Poly, Poly]
 
 FORMS = ("power", "bezier")
@@ -77,9 +76,6 @@ CURVE = listing(EXACT_POINT, "curve", f"a curve: 1 to {MAX_POINTS} vector coeffi
                 "Bézier control points) X,Y in one word, such as '0,0 1,0 0,1'", hi=MAX_POINTS)
 """One curve of the two: its words in one quoted word (the command takes two lists)."""
 
-
-def _pt(p: Vec) -> str:
-    return f"({_STYLE.format(p[0])}, {_STYLE.format(p[1])})"
 
 
 def curve(words: Sequence[Vec] | None, form: str, flag: str) -> Curve:
@@ -247,8 +243,8 @@ def continuity(first: Annotated[Curves, Arg("the first curve P: coefficients a0 
         shape["role"] = "original"
     picture += shapes([], polyline(cq, q_start, hi, 24), [dq[0]])
     return Trace.of(
-        f"Continuity of P at t = {_STYLE.format(p_end)} and Q at t = "
-        f"{_STYLE.format(q_start)}: {_pt(dp[0])} → {_pt(dq[0])}",
+        f"Continuity of P at t = {EXACT.format(p_end)} and Q at t = "
+        f"{EXACT.format(q_start)}: {spell_point(dp[0])} → {spell_point(dq[0])}",
         {"first": tuple(first or ()), "second": tuple(second or ()), "form": form,
          "p_end": p_end, "q_start": q_start},
         constants=(Constant("t1", "t₁", "t_1", "", p_end, note="the joint on P"),
@@ -265,7 +261,7 @@ def _notes(steps: Sequence[JointStep], c: int, g: int) -> tuple[str, ...]:
     lam, mu = steps[1].scale, steps[2].mu
     notes = [_summary(c, g)]
     if lam is not None and lam <= 0:
-        notes.append(f"Q′ = {_STYLE.format(lam)}·P′: the tangents are parallel but do not point "
+        notes.append(f"Q′ = {EXACT.format(lam)}·P′: the tangents are parallel but do not point "
                      "the same way, so the joint is not G¹.")
     if (0, 0) in (steps[1].p, steps[1].q):
         notes.append("A tangent vector is zero at the joint: no tangent direction, so no G¹.")

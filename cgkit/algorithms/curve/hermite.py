@@ -54,15 +54,13 @@ from cgkit.algorithms.curve.poly import (
 )
 from cgkit.algorithms.curve.slips import HERMITE
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize, spell_point
 from cgkit.core.kinds import ExactPoint, Numbers
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Table, Trace, check_length
-
-_STYLE = NumberStyle()
 
 BASIS = HERMITE_BASIS
 """H₀ … H₃ as coefficients of 1, t, t², t³."""
@@ -74,9 +72,6 @@ M_H: tuple[tuple[int, int, int, int], ...] = (
 _WEIGHS = ("P₀", "P₁", "T₀", "T₁")
 """What H₀ … H₃ weigh, in Hearn & Baker's order of the geometry vector."""
 
-
-def _pt(p: Vec) -> str:
-    return f"({_STYLE.format(p[0])}, {_STYLE.format(p[1])})"
 
 
 def _blending(i: int) -> dict[str, Any]:
@@ -192,9 +187,10 @@ def hermite(p0: Annotated[ExactPoint, Arg("the start point P(0)")],
          "name": "tangent at an end", "labels": [name, ""]}
         for p, v, name in ((p0, t0, "P₀"), (p1, t1, "P₁"))]
     picture += shapes([], polyline((xs, ys), 0, 1, 24), points,
-                      [f"t = {_STYLE.format(s.t)}" for s in steps])
+                      [f"t = {EXACT.format(s.t)}" for s in steps])
     return Trace.of(
-        f"Hermite curve {_pt(p0)} → {_pt(p1)}, tangents {_pt(t0)}, {_pt(t1)}",
+        f"Hermite curve {spell_point(p0)} → {spell_point(p1)}, "
+        f"tangents {spell_point(t0)}, {spell_point(t1)}",
         {"p0": p0, "p1": p1, "t0": t0, "t1": t1, "t": tuple(t)},
         columns=columns(HermiteStep), steps=steps,
         result={"points": points, "t": [s.t for s in steps],

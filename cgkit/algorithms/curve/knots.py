@@ -35,11 +35,10 @@ from cgkit.algorithms.curve.conventions import BSPLINE_D, knot
 from cgkit.algorithms.curve.conventions import order as order_of
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize, parse_number
+from cgkit.core.exact import Number, NumberStyle, normalize, parse_number, spell_number
 from cgkit.core.kinds import POSITIVE, Kind
 from cgkit.core.trace import Column, Table
 
-_STYLE = NumberStyle()
 _FRACTIONS = NumberStyle("fractions")
 Knots = str | tuple[Number, ...]
 """``"uniform"``, ``"open-uniform"`` or the knot values."""
@@ -98,9 +97,6 @@ def order_given(n: int, conv: Convention, given: dict[str, int]) -> int:
     return value if name == "order" else value + 1
 
 
-def _text(v: Number) -> str:
-    return _STYLE.format(v)
-
 
 def knot_vector(kind: Knots, n: int, d: int, conv: Convention = HB) -> tuple[Number, ...]:
     """The n + d + 1 knots u₀ … u_{n+d} for n + 1 control points and order d.
@@ -126,10 +122,10 @@ def knot_vector(kind: Knots, n: int, d: int, conv: Convention = HB) -> tuple[Num
     worst = max(len(list(g)) for _, g in itertools.groupby(kind))
     if worst > d:
         raise ParamError("--knots", f"no knot value repeated more than d = {d} times",
-                         ",".join(_text(v) for v in kind))
+                         ",".join(spell_number(v) for v in kind))
     if not kind[d - 1] < kind[n + 1]:
         raise ParamError("--knots", f"u_{d - 1} < u_{n + 1} (a non-empty domain)",
-                         ",".join(_text(v) for v in kind))
+                         ",".join(spell_number(v) for v in kind))
     return tuple(normalize(Fraction(v)) for v in kind)
 
 

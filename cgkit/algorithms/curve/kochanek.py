@@ -56,15 +56,13 @@ from cgkit.algorithms.curve.poly import (
     vpoly_eval,
 )
 from cgkit.core.conventions import HB, Convention
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Constant, Expr, Table, Trace, check_length
-
-_STYLE = NumberStyle()
 
 
 def _h(i: int) -> dict[str, Any]:
@@ -201,8 +199,8 @@ def kochanek_bartels(points: Control, *, tension: Shape = 0,
     curve = [vpoly_eval(polys[k], Fraction(j, 12)) for k in segs for j in range(13)]
     t, c, b = tcb
     return Trace.of(
-        f"Kochanek–Bartels spline, t = {_STYLE.format(t)}, c = {_STYLE.format(c)}, "
-        f"b = {_STYLE.format(b)}",
+        f"Kochanek–Bartels spline, t = {EXACT.format(t)}, c = {EXACT.format(c)}, "
+        f"b = {EXACT.format(b)}",
         {"points": pts, "tension": t, "continuity": c, "bias": b, "u": us},
         constants=_constants(tcb),
         columns=columns(KochanekStep), steps=steps,
@@ -210,7 +208,7 @@ def kochanek_bartels(points: Control, *, tension: Shape = 0,
                 "segments": [{"k": k, "from": g[0], "to": g[1], "tangents": (g[2], g[3]),
                               "x": polys[k][0], "y": polys[k][1]} for k, g in geometry.items()],
                 "shapes": shapes(pts, curve, marks, [f"k = {s.segment}, u = "
-                                                     f"{_STYLE.format(s.u)}" for s in steps])},
+                                                     f"{EXACT.format(s.u)}" for s in steps])},
         tables=(_tangent_table(geometry, sign), _power_table(polys)),
         group="segment",
         notes=("P(u) = P_k·H₀(u) + P_k+1·H₁(u) + P′(0)·H₂(u) + P′(1)·H₃(u), Hermite's blending "

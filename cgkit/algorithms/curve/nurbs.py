@@ -70,7 +70,7 @@ from cgkit.algorithms.curve.poly import (
 from cgkit.algorithms.curve.poly import shapes as curve_shapes
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import Number, normalize, spell_number, spell_point
 from cgkit.core.kinds import Numbers, Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -86,12 +86,6 @@ from cgkit.core.trace import (
     check_length,
     step_fields,
 )
-
-_STYLE = NumberStyle()
-
-
-def _text(v: Number) -> str:
-    return _STYLE.format(v)
 
 
 @dataclass(frozen=True, slots=True)
@@ -196,7 +190,8 @@ def nurbs(points: Control, *,
     check_length(d * (n + d) + n + 1, max_steps)
     lo, hi = u_knots[d - 1], u_knots[n + 1]
     if u is None or not lo <= u <= hi:
-        raise ParamError("--u", f"a parameter u in the domain {_text(lo)} to {_text(hi)}",
+        raise ParamError("--u", "a parameter u in the domain "
+                         f"{spell_number(lo)} to {spell_number(hi)}",
                          "nothing" if u is None else u)
     u = normalize(Fraction(u))
     basis, cdb = basis_rows(Basis(u_knots, n, d, u, convention))
@@ -208,7 +203,7 @@ def nurbs(points: Control, *,
     pieces = _pieces(u_knots, pts, ws, n, d)
     (name, value), = given.items()
     return Trace.of(
-        f"NURBS of order {d} (degree {d - 1}) at u = {_text(u)}",
+        f"NURBS of order {d} (degree {d - 1}) at u = {spell_number(u)}",
         {"points": pts, "weights": ws, name: value, "knots": knots, "u": u},
         constants=(Constant("n", "n", "n", "number of control points − 1", n,
                             Expr("{c} − 1", (("c", n + 1),))),
@@ -222,11 +217,13 @@ def nurbs(points: Control, *,
                 "pieces": [{"span": sp, "x": p[0], "y": p[1], "d": p[2]} for sp, p in pieces],
                 "pixels": [], "shapes": curve_shapes(pts, _samples(pieces), [point])},
         tables=(knot_table(u_knots, knots, n, d),
-                Table("coxdeboor", f"Cox–de Boor table at u = {_text(u)}", headings(convention),
+                Table("coxdeboor", f"Cox–de Boor table at u = {spell_number(u)}",
+                      headings(convention),
                       tuple(step_fields(r) for r in cdb)),
                 _piece_table(pieces)),
-        notes=(f"P({_text(u)}) = Σ R_i,d(u)·P_i = ({_text(point[0])}, {_text(point[1])}); "
-               f"the R_i,d({_text(u)}) add up to {_text(_total([s.r for s in steps]))}.",
+        notes=(f"P({spell_number(u)}) = Σ R_i,d(u)·P_i = {spell_point(point)}; "
+               f"the R_i,d({spell_number(u)}) add up to "
+               f"{spell_number(_total([s.r for s in steps]))}.",
                "R_i,d(u) = w_i·N_i,d(u)/D(u): the B-spline of (w_i·x_i, w_i·y_i, w_i) "
                "divided by its last coordinate; equal weights give the B-spline itself."),
         context=Rational(top, ws, den))

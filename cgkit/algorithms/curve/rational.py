@@ -52,19 +52,13 @@ from cgkit.algorithms.curve.poly import (
     weights_for,
 )
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize, spell_point
 from cgkit.core.kinds import Numbers
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Constant, Expr, Trace, check_length
-
-_STYLE = NumberStyle()
-
-
-def _pt(p: Vec) -> str:
-    return f"({_STYLE.format(p[0])}, {_STYLE.format(p[1])})"
 
 
 @functools.cache
@@ -209,13 +203,13 @@ def rational_bezier(points: Control, *,
                                   note=f"{kind[1]}: < 1 ellipse, = 1 parabola, > 1 hyperbola"))
     return Trace.of(
         f"Rational Bézier curve of degree {n}: " + " ".join(
-            f"{_pt(p)}·{_STYLE.format(w)}" for p, w in zip(pts, ws, strict=True)),
+            f"{spell_point(p)}·{EXACT.format(w)}" for p, w in zip(pts, ws, strict=True)),
         {"points": pts, "weights": ws, "t": ts},
         constants=tuple(constants), columns=columns(_row_type(n)), steps=steps,
         result={"points": marks, "t": list(ts), "degree": n, "weights": list(ws),
                 "conic": kind[1] if kind else None, "pixels": [],
                 "shapes": shapes(pts, curve_points(pts, ws, 24), marks,
-                                 [f"t = {_STYLE.format(v)}" for v in ts])},
+                                 [f"t = {EXACT.format(v)}" for v in ts])},
         tables=(bernstein_table(n),),
         notes=("C(t) = Σ w_j·B_j,n(t)·P_j / Σ w_j·B_j,n(t): X(t) and Y(t) over D(t).",
                "Weights (1, c, c²)·w of a quadratic give the same curve: 1, √2/2, 1 and "

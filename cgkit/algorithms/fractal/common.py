@@ -24,13 +24,12 @@ import math
 from fractions import Fraction
 
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle
+from cgkit.core.exact import EXACT, Number
 from cgkit.core.trace import Constant, Expr
 
 MAX_PLACES = 16
 """Most decimal places (or denominator digits) kept exact in iterated maps."""
 
-_STYLE = NumberStyle()
 
 
 def places(v: Fraction) -> int:
@@ -75,7 +74,7 @@ def triangle_area(side: Number, note: str) -> Constant:
 def check_positive(value: Number, flag: str, what: str = "a positive length") -> None:
     """Refuse a non-positive length, side or scale."""
     if value <= 0:
-        raise ParamError(flag, what, _STYLE.format(value))
+        raise ParamError(flag, what, EXACT.format(value))
 
 
 def check_iterations(n: int, flag: str, least: int, most: int) -> None:

@@ -31,14 +31,12 @@ from fractions import Fraction
 from typing import Annotated
 
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import Positive, Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import algorithm
 from cgkit.core.trace import Trace
-
-_STYLE = NumberStyle()
 
 KNOWN: dict[tuple[int, Number], str] = {
     (2, Fraction(1, 3)): "the Cantor set",
@@ -105,7 +103,7 @@ def rational_ratio(copies: int, magnification: Number) -> Fraction | None:
 
 
 def _ln(v: Number) -> str:
-    return f"ln {_STYLE.format(v)}" if not isinstance(v, Fraction) else f"ln({_STYLE.format(v)})"
+    return f"ln {EXACT.format(v)}" if not isinstance(v, Fraction) else f"ln({EXACT.format(v)})"
 
 
 @algorithm("fractal", "dimension", "Similarity dimension",
@@ -140,27 +138,27 @@ def dimension(n: Annotated[Positive, Arg("N, the number of self-similar copies")
     if not 1 <= copies <= MAX_COPIES:
         raise ParamError("N", f"an integer from 1 to {MAX_COPIES}", copies)
     if not 0 < s < 1:
-        raise ParamError("S", "a scale factor 0 < S < 1 such as 1/3", _STYLE.format(s))
+        raise ParamError("S", "a scale factor 0 < S < 1 such as 1/3", EXACT.format(s))
     scale = normalize(Fraction(s))
     mag = normalize(1 / Fraction(scale))
     ln_n, ln_m = math.log(copies), math.log(mag)
     exact_d = rational_ratio(copies, mag)
     ratio_text = f"{_ln(copies)} / {_ln(mag)}"
     d: Number = normalize(exact_d) if exact_d is not None else ln_n / ln_m
-    d_text = ratio_text if exact_d is None else f"{ratio_text} = {_STYLE.format(d)}"
+    d_text = ratio_text if exact_d is None else f"{ratio_text} = {EXACT.format(d)}"
     rows = [
-        ("magnification", "1/s", "1 / s", _STYLE.format(mag), mag),
+        ("magnification", "1/s", "1 / s", EXACT.format(mag), mag),
         ("log of the copies", "ln N", "ln N", _ln(copies), ln_n),
         ("log of the magnification", "ln(1/s)", "ln(1/s)", _ln(mag), ln_m),
         ("dimension", "D", "ln N / ln(1/s)", d_text, d),
     ]
     steps = tuple(DimensionStep(k, *row) for k, row in enumerate(rows))
     notes = [f"D = {d_text} ≈ {float(d):.4f}: N·sᴰ = 1 (each of the {copies} copies is "
-             f"{_STYLE.format(scale)} the size)."]
+             f"{EXACT.format(scale)} the size)."]
     if (copies, scale) in KNOWN:
-        notes.append(f"N = {copies}, s = {_STYLE.format(scale)} is {KNOWN[copies, scale]}.")
+        notes.append(f"N = {copies}, s = {EXACT.format(scale)} is {KNOWN[copies, scale]}.")
     return Trace.of(
-        f"Similarity dimension, N = {copies}, s = {_STYLE.format(scale)}",
+        f"Similarity dimension, N = {copies}, s = {EXACT.format(scale)}",
         {"n": copies, "s": scale}, columns=columns(DimensionStep), steps=steps,
         result={"D": d, "exact": ratio_text, "rational": exact_d is not None,
                 "magnification": mag},

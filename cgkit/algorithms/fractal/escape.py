@@ -35,7 +35,7 @@ from typing import Annotated, Any
 
 from cgkit.algorithms.fractal.common import MAX_PLACES, check_iterations, exact_enough
 from cgkit.algorithms.fractal.slips import JULIA, MANDELBROT
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import Complex, NonNegative
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -48,7 +48,6 @@ BAILOUT = 4
 
 MAX_ITERATIONS = 1000
 
-_STYLE = NumberStyle()
 
 
 @dataclass(frozen=True, slots=True)
@@ -157,7 +156,7 @@ def spell(z: Complex) -> str:
     >>> spell((-1, Fraction(1, 2))), spell((0, -1)), spell((Fraction(1, 4), 0))
     ('-1+0.5i', '0-1i', '0.25')
     """
-    re_, im = (_STYLE.format(v) for v in z)
+    re_, im = (EXACT.format(v) for v in z)
     if z[1] == 0:
         return re_
     return f"{re_}{'' if im.startswith('-') else '+'}{im}i"

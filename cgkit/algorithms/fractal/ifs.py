@@ -45,7 +45,7 @@ from typing import Annotated, NamedTuple
 from cgkit.algorithms.fractal.common import MAX_PLACES, check_iterations, exact_enough
 from cgkit.algorithms.fractal.slips import IFS
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import Number, normalize
 from cgkit.core.kinds import ExactPoint, NonNegative, Positive
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -60,7 +60,6 @@ PIXELS_PER_UNIT = 5
 MAX_ITERATIONS = 1000
 
 _F = Fraction
-_STYLE = NumberStyle()
 
 
 # Maps and the context are NamedTuples, not dataclasses: a frozen dataclass costs about

@@ -40,7 +40,7 @@ from typing import Annotated, Any
 from cgkit.algorithms.fractal.common import check_iterations, check_positive, triangle_area
 from cgkit.algorithms.fractal.lattice import STEPS, Lattice, plane
 from cgkit.algorithms.fractal.slips import KOCH
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import NonNegative, Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -54,7 +54,6 @@ MAX_ITERATIONS = 20
 DRAWN = 4
 """Highest iteration whose curve goes into the picture."""
 
-_STYLE = NumberStyle()
 
 
 @dataclass(frozen=True, slots=True)
@@ -198,12 +197,12 @@ def koch(*, iterations: Annotated[NonNegative, Arg(f"last iteration n (0 to {MAX
                "points": [plane(p, Fraction(length) / 3**k) for p in koch_vertices(k)]}
               for k in range(drawn)]
     notes = [f"After {iterations} iterations: {last.segments} segments of length "
-             f"{_STYLE.format(last.length)}, curve length {_STYLE.format(last.total)}.",
+             f"{EXACT.format(last.length)}, curve length {EXACT.format(last.total)}.",
              "Snowflake: sides = 3·N_k, perimeter = 3·L_k, area A_k = (A_k/A₀)·A₀."]
     if drawn < iterations:
         notes.append(f"The picture shows iteration {drawn} ({4**drawn} segments).")
     return Trace.of(
-        f"Koch curve, L = {_STYLE.format(length)}, iterations 0–{iterations}",
+        f"Koch curve, L = {EXACT.format(length)}, iterations 0–{iterations}",
         {"iterations": iterations, "length": length},
         constants=_constants(length), columns=columns(KochStep), steps=steps,
         result={"segments": last.segments, "segment_length": last.length,

@@ -35,7 +35,7 @@ from typing import Annotated, Any
 from cgkit.algorithms.fractal.common import check_iterations, check_positive, triangle_area
 from cgkit.algorithms.fractal.lattice import Lattice, plane
 from cgkit.algorithms.fractal.slips import SIERPINSKI
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import NonNegative, Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -49,7 +49,6 @@ MAX_ITERATIONS = 30
 DRAWN = 5
 """Highest iteration whose triangles go into the picture."""
 
-_STYLE = NumberStyle()
 
 Triangle = tuple[Lattice, Lattice, Lattice]
 
@@ -189,11 +188,11 @@ def sierpinski(*, iterations: Annotated[NonNegative,
                "points": [plane(p, Fraction(side) / 2**k) for p in tri]}
               for k in range(drawn) for tri in sierpinski_triangles(k)]
     notes = [f"After {iterations} iterations: {last.triangles} triangles of side "
-             f"{_STYLE.format(last.side)}, {_STYLE.format(last.area)} of the area remains."]
+             f"{EXACT.format(last.side)}, {EXACT.format(last.area)} of the area remains."]
     if drawn < iterations:
         notes.append(f"The picture shows iteration {drawn} ({3**drawn} triangles).")
     return Trace.of(
-        f"Sierpinski triangle, L = {_STYLE.format(side)}, iterations 0–{iterations}",
+        f"Sierpinski triangle, L = {EXACT.format(side)}, iterations 0–{iterations}",
         {"iterations": iterations, "side": side},
         constants=_constants(side), columns=columns(SierpinskiStep), steps=steps,
         result={"triangles": last.triangles, "side": last.side, "area_ratio": last.area,

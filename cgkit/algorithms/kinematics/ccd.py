@@ -77,7 +77,7 @@ from cgkit.algorithms.kinematics.reach import Reachability, reach_constants
 from cgkit.algorithms.kinematics.slips import CCD
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import ExactPoint, Positive, Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -88,7 +88,6 @@ from cgkit.core.trace import DEFAULT_MAX_STEPS, Constant, Expr, Trace, check_len
 MAX_ITERATIONS = 1000
 """Most sweeps accepted for ``--iterations``."""
 
-_STYLE = NumberStyle()
 
 
 @dataclass(frozen=True, slots=True)
@@ -241,8 +240,8 @@ def _notes(ctx: Reach, steps: tuple[CCDStep, ...], where: Reachability,
     notes = [where.statement()]
     if given_phi is not None:
         show = ", ".join
-        notes.append(f"Starting angles from the x axis: φ = {show(map(_STYLE.format, given_phi))}"
-                     f"°, so θ_i = φ_i − φ_{{i−1}} = {show(map(_STYLE.format, ctx.angles))}°.")
+        notes.append(f"Starting angles from the x axis: φ = {show(map(EXACT.format, given_phi))}"
+                     f"°, so θ_i = φ_i − φ_{{i−1}} = {show(map(EXACT.format, ctx.angles))}°.")
     notes.append("Δθ_i = atan2(a × b, a · b) with a = E − P_{i−1}, b = T − P_{i−1}; "
                  "joints visited from the last to the first.")
     if last.d <= ctx.tol:
@@ -254,7 +253,7 @@ def _notes(ctx: Reach, steps: tuple[CCDStep, ...], where: Reachability,
         why = "out of reach" if where.verdict == "out of reach" else "too near the base"
         notes.append(f"The target is {why}, so unreachable: the best distance reached is d = "
                      f"{best.d:.6g} (row {best.k}); the limit is "
-                     f"{_STYLE.format(where.limit)}.")
+                     f"{EXACT.format(where.limit)}.")
     return tuple(notes)
 
 
@@ -314,7 +313,7 @@ def ccd(lengths: Annotated[Lengths, Arg("link lengths L1,L2,...", ("--lengths",)
     """
     check_chain(lengths, angles)
     if tol <= 0:
-        raise ParamError("--tol", "a positive number", _STYLE.format(tol))
+        raise ParamError("--tol", "a positive number", EXACT.format(tol))
     if not 1 <= iterations <= MAX_ITERATIONS:
         raise ParamError("--iterations", f"1 to {MAX_ITERATIONS} sweeps", iterations)
     n = len(lengths)
@@ -324,8 +323,8 @@ def ccd(lengths: Annotated[Lengths, Arg("link lengths L1,L2,...", ("--lengths",)
     where = Reachability.of(lengths, target)
     steps = unfold_while(ccd_step, ctx, ctx.more, iterations * n + 1)
     return Trace.of(
-        "CCD: L = " + ", ".join(map(_STYLE.format, lengths)) + f" towards "
-        f"({_STYLE.format(target[0])}, {_STYLE.format(target[1])})",
+        "CCD: L = " + ", ".join(map(EXACT.format, lengths)) + f" towards "
+        f"({EXACT.format(target[0])}, {EXACT.format(target[1])})",
         {"lengths": lengths, "angles": angles, "target": target, "tol": tol,
          "iterations": iterations},
         constants=(Constant("n", "n", "n", "", n, note="joints, visited n, n − 1, …, 1"),

@@ -52,7 +52,7 @@ from cgkit.algorithms.kinematics.conventions import JOINT_ANGLES, absolute
 from cgkit.algorithms.kinematics.slips import FORWARD
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize, parse_number
+from cgkit.core.exact import EXACT, Number, normalize, parse_number
 from cgkit.core.kinds import Kind, listing
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -98,7 +98,6 @@ ANGLES = listing(Kind("angle", "A", "an angle in degrees", parse_number), "angle
 Lengths = Annotated[tuple[Number, ...], LENGTHS]
 Angles = Annotated[tuple[Number, ...], ANGLES]
 
-_STYLE = NumberStyle()
 
 
 @dataclass(frozen=True, slots=True)
@@ -235,10 +234,10 @@ def joint_step(ctx: Chain, prev: JointStep | None, k: int, work: Work) -> JointS
 def check_chain(lengths: tuple[Number, ...], angles: tuple[Number, ...]) -> None:
     """Refuse a chain whose lengths and angles do not pair up, or non-positive lengths."""
     if not 1 <= len(lengths) <= MAX_LINKS or any(v <= 0 for v in lengths):
-        raise ParamError("LENGTHS", LENGTHS.expected, ",".join(map(_STYLE.format, lengths)))
+        raise ParamError("LENGTHS", LENGTHS.expected, ",".join(map(EXACT.format, lengths)))
     if len(angles) != len(lengths):
         raise ParamError("ANGLES", f"{len(lengths)} angles, one per link",
-                         ",".join(map(_STYLE.format, angles)))
+                         ",".join(map(EXACT.format, angles)))
 
 
 def _constants(lengths: tuple[Number, ...]) -> tuple[Constant, ...]:
@@ -298,8 +297,8 @@ def forward(lengths: Annotated[Lengths, Arg("link lengths L1,L2,...", ("--length
         notes.append("An angle that is not a multiple of 15° has no exact cosine here: the "
                      "positions are floats.")
     return Trace.of(
-        "Forward kinematics: L = " + ", ".join(map(_STYLE.format, lengths))
-        + ("; φ = " if given_phi else "; θ = ") + ", ".join(map(_STYLE.format, angles)) + "°",
+        "Forward kinematics: L = " + ", ".join(map(EXACT.format, lengths))
+        + ("; φ = " if given_phi else "; θ = ") + ", ".join(map(EXACT.format, angles)) + "°",
         {"lengths": lengths, "angles": angles},
         constants=_constants(lengths), columns=columns(JointStep), steps=steps,
         result={"end": end.position, "end_approx": end.approx,

@@ -13,10 +13,8 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.trace import Constant, Expr
-
-_STYLE = NumberStyle()
 
 
 def root(q: Fraction) -> Number:
@@ -68,15 +66,15 @@ class Reachability:
 
     def statement(self) -> str:
         """The up-front note: |T| against ΣL_i (and r_in), and what follows."""
-        t, s = _STYLE.format(self.distance), _STYLE.format(self.reach)
+        t, s = EXACT.format(self.distance), EXACT.format(self.reach)
         if self.verdict == "out of reach":
             return (f"|T| = {t} > ΣL_i = {s}: the target is out of reach; no pose gets nearer "
-                    f"than |T| − ΣL_i = {_STYLE.format(self.limit)}.")
+                    f"than |T| − ΣL_i = {EXACT.format(self.limit)}.")
         if self.verdict == "too near":
-            return (f"|T| = {t} < r_in = 2·L_max − ΣL_i = {_STYLE.format(self.inner)}: the "
+            return (f"|T| = {t} < r_in = 2·L_max − ΣL_i = {EXACT.format(self.inner)}: the "
                     "target is too near the base to reach; no pose gets nearer than "
-                    f"r_in − |T| = {_STYLE.format(self.limit)}.")
-        return f"{_STYLE.format(self.inner)} ≤ |T| = {t} ≤ ΣL_i = {s}: the target is reachable."
+                    f"r_in − |T| = {EXACT.format(self.limit)}.")
+        return f"{EXACT.format(self.inner)} ≤ |T| = {t} ≤ ΣL_i = {s}: the target is reachable."
 
 
 def minus(a: Number, b: Number) -> Number:

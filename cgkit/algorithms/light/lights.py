@@ -20,14 +20,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import NamedTuple
 
-from cgkit.core.exact import Number, NumberStyle, parse_number
+from cgkit.core.exact import EXACT, Number, parse_number
 from cgkit.core.kinds import Kind, listing, parse_point3
 from cgkit.maths import vectors as v
 
 __all__ = ["LIGHT", "LIGHTS", "MAX_LIGHTS", "Light", "parse_light", "vec_text"]
 
 MAX_LIGHTS = 8
-_STYLE = NumberStyle()
 
 
 class Light(NamedTuple):
@@ -70,4 +69,4 @@ LIGHTS = listing(LIGHT, "lights", f"1 to {MAX_LIGHTS} lights X,Y,Z or X,Y,Z,I (i
 
 def vec_text(a: Sequence[Number]) -> str:
     """``(0, 0.6, 0.8)`` for titles."""
-    return "(" + ", ".join(_STYLE.format(x) for x in a) + ")"
+    return "(" + ", ".join(EXACT.format(x) for x in a) + ")"

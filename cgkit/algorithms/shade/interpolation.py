@@ -75,7 +75,7 @@ from cgkit.algorithms.shade.span import (
 )
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import NUMBER, POSITIVE, ExactPoint, Positive, Real, as_list
 from cgkit.core.params import Arg
 from cgkit.core.records import columns
@@ -97,7 +97,6 @@ if TYPE_CHECKING:
     from cgkit.algorithms.light.model import Lighting
     from cgkit.algorithms.shade.normalrows import NormalStep
 
-_STYLE = NumberStyle()
 # A list (docs/grammar.md): ``0.2,0.6,1`` or ``0.2 0.6 1``, as the A-buffer's intensities.
 INTENSITIES = as_list(v.numbers(3, "three vertex intensities I1,I2,I3 >= 0, e.g. 0.2,0.6,1"))
 RULE = v.choice("flat-rule", ("mean", "first", "last"))
@@ -171,15 +170,15 @@ def flat(point: Point, triangle: Triangle, *,
     value, constant = _flat_value(values, rule)
     ctx, steps = _span_steps(a, b, point[1], 0, 0, max_steps, first=value)
     return Trace.of(
-        f"Flat shading of {tri_text(triangle)} at ({_STYLE.format(point[0])}, "
-        f"{_STYLE.format(point[1])})",
+        f"Flat shading of {tri_text(triangle)} at ({EXACT.format(point[0])}, "
+        f"{EXACT.format(point[1])})",
         {"point": tuple(point), "triangle": tuple(tuple(p) for p in triangle),
          "intensities": tuple(values), "rule": rule},
         constants=(*crossing_constants(triangle, point[1], a, b), constant),
         columns=columns(SpanStep), steps=steps,
         result={"intensity": value, "xa": a.x, "xb": b.x, "pixels": pixels(steps, point[1]),
                 "shapes": shapes(triangle, a, b, point), **row_marks(steps)},
-        notes=(f"Rule: {rule}; every pixel of the triangle has I = {_STYLE.format(value)}.",),
+        notes=(f"Rule: {rule}; every pixel of the triangle has I = {EXACT.format(value)}.",),
         context=ctx)
 
 
@@ -210,8 +209,8 @@ def _gouraud(point: tr.Point, triangle: Sequence[tr.Point], values: Sequence[Num
         notes.append("The scan line meets the triangle in one point: I_p = I_a.")
     ctx, steps = _span_steps(a, b, ys, ia, ib, max_steps)
     return Trace.of(
-        f"Gouraud shading of {tri_text(triangle)} at ({_STYLE.format(xp)}, "
-        f"{_STYLE.format(ys)})",
+        f"Gouraud shading of {tri_text(triangle)} at ({EXACT.format(xp)}, "
+        f"{EXACT.format(ys)})",
         {"point": tuple(point), "triangle": tuple(tuple(p) for p in triangle),
          **(lit.params if lit else {"intensities": tuple(values)})},
         constants=(*(lit.constants if lit else ()), *constants),
@@ -222,7 +221,7 @@ def _gouraud(point: tr.Point, triangle: Sequence[tr.Point], values: Sequence[Num
                 "shapes": shapes(triangle, a, b, point), **row_marks(steps)},
         tables=lit.tables if lit else (),
         notes=(*(lit.notes if lit else ()),
-               f"Scan line y = {_STYLE.format(ys)} crosses edge V{a.i}V{a.j} at a and edge "
+               f"Scan line y = {EXACT.format(ys)} crosses edge V{a.i}V{a.j} at a and edge "
                f"V{b.i}V{b.j} at b; the span's pixels are x = ⌈x_a⌉ … ⌊x_b⌋, "
                "I_{x+1} = I_x + ΔI.", *notes), context=ctx)
 
@@ -295,8 +294,8 @@ def _phong_trace(s: Normals3, steps: tuple[NormalStep, ...], lit: Lighting,
 
     xp, ys = s.point
     return Trace.of(
-        f"Phong shading of {tri_text(s.triangle)} at ({_STYLE.format(xp)}, "
-        f"{_STYLE.format(ys)})",
+        f"Phong shading of {tri_text(s.triangle)} at ({EXACT.format(xp)}, "
+        f"{EXACT.format(ys)})",
         {"point": tuple(s.point), "triangle": tuple(tuple(p) for p in s.triangle), **params},
         constants=(*crossing_constants(s.triangle, ys, s.a, s.b),
                    Constant("intensity", "I_p", "I_p", "k_a I_a + Σ I_l", lit.total,

@@ -23,12 +23,11 @@ from typing import Any, NamedTuple
 from cgkit.algorithms.light.conventions import Model
 from cgkit.algorithms.light.lights import Light, vec_text
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle
+from cgkit.core.exact import EXACT, Number
 from cgkit.core.kinds import Kind, as_list, parse_point3
 from cgkit.core.trace import Column, Constant, Expr, Table, step_fields
 from cgkit.maths import vectors as v
 
-_STYLE = NumberStyle()
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 # A list (docs/grammar.md): one quoted word or three words, so a point after it is
 # written first (``shade phong 4,5 … --normals N1 N2 N3``) or the normals quoted.
@@ -64,7 +63,7 @@ def _option_text(value: Any) -> str:
         if value and isinstance(value[0], tuple | list):
             return " ".join(vec_text(x) for x in value)
         return vec_text(value)
-    return _STYLE.format(value)
+    return EXACT.format(value)
 
 
 # A named tuple, not a dataclass: a plain record, built once and never changed, and a

@@ -22,14 +22,13 @@ from fractions import Fraction
 from typing import Any, NamedTuple
 
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.records import column
 from cgkit.core.steps import Work
 from cgkit.core.trace import Constant, Expr
 from cgkit.maths import triangles as tr
 from cgkit.maths import vectors as v
 
-_STYLE = NumberStyle()
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
 
@@ -97,7 +96,7 @@ def scan(point: tr.Point, triangle: Sequence[tr.Point]) -> tuple[tr.Crossing, tr
     found = tr.crossings(triangle, ys)
     if found is None or not found[0].x <= xp <= found[1].x:
         raise ParamError("POINT", "a point inside the triangle (on the span of its scan line)",
-                         f"{_STYLE.format(xp)},{_STYLE.format(ys)}")
+                         f"{EXACT.format(xp)},{EXACT.format(ys)}")
     return found
 
 
@@ -158,4 +157,4 @@ def pixels(steps: Sequence[SpanStep], ys: Number) -> list[tuple[int, int]]:
 
 
 def tri_text(tri: Sequence[tr.Point]) -> str:
-    return " ".join(f"({_STYLE.format(p[0])}, {_STYLE.format(p[1])})" for p in tri)
+    return " ".join(f"({EXACT.format(p[0])}, {EXACT.format(p[1])})" for p in tri)

@@ -38,7 +38,7 @@ from cgkit.algorithms.texture.slips import BARYCENTRIC
 from cgkit.algorithms.texture.texture import check_texture, texel_constants
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import EXACT_POINT, RESOLUTION, Kind, as_list, parse_exact_point
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -47,8 +47,6 @@ from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Constant, Expr, Trace
 from cgkit.maths import triangles as tr
 from cgkit.maths import vectors as v
-
-_STYLE = NumberStyle()
 
 UVS = as_list(Kind("polygon",  # a list of points: assignment specs spell it U,V U,V U,V
                    "'U,V U,V U,V'", "three texture coordinates 'U,V U,V U,V'",
@@ -158,7 +156,7 @@ def barycentric_uv(point: Annotated[tr.Point, EXACT_POINT, Arg("the point X,Y in
         result["texel"] = (int(constants[-2].value), int(constants[-1].value))
     x, y = point
     return Trace.of(
-        f"Barycentric UV at ({_STYLE.format(x)}, {_STYLE.format(y)})",
+        f"Barycentric UV at ({EXACT.format(x)}, {EXACT.format(y)})",
         {"point": tuple(point), "triangle": tuple(tuple(p) for p in triangle),
          "uv": tuple(tuple(p) for p in uv), "texture": texture},
         constants=tuple(constants), columns=columns(WeightStep), steps=steps, result=result,
@@ -167,9 +165,9 @@ def barycentric_uv(point: Annotated[tr.Point, EXACT_POINT, Arg("the point X,Y in
 
 def _notes(triangle: Sequence[tr.Point], weights: Sequence[Number]) -> tuple[str, ...]:
     """The weights' two checks (they sum to 1 and rebuild P), and a warning for outside."""
-    notes = [f"λ₁ + λ₂ + λ₃ = {_STYLE.format(normalize(Fraction(sum(weights))))}; "
-             f"λ₁V₁ + λ₂V₂ + λ₃V₃ = ({_STYLE.format(_combine(triangle, weights, 0))}, "
-             f"{_STYLE.format(_combine(triangle, weights, 1))}) = P."]
+    notes = [f"λ₁ + λ₂ + λ₃ = {EXACT.format(normalize(Fraction(sum(weights))))}; "
+             f"λ₁V₁ + λ₂V₂ + λ₃V₃ = ({EXACT.format(_combine(triangle, weights, 0))}, "
+             f"{EXACT.format(_combine(triangle, weights, 1))}) = P."]
     if min(weights) < 0:
         notes.append("A weight is negative: the point is outside the triangle and its UV is "
                      "extrapolated.")
@@ -215,7 +213,7 @@ def _result(triangle: Sequence[tr.Point], point: tr.Point, steps: Sequence[Weigh
                         "name": "P", "labels": ["P"]}],
             "marks": [{"role": "step", "kind": "point", "step": s.k - 1, "until": s.k - 1,
                        "points": [tuple(s.vertex)], "name": "vertex of this row",
-                       "labels": [f"λ = {_STYLE.format(s.weight)}"]} for s in steps]}
+                       "labels": [f"λ = {EXACT.format(s.weight)}"]} for s in steps]}
 
 
 def _combine(tri: Sequence[tr.Point], weights: Sequence[Number], axis: int) -> Number:

@@ -36,7 +36,7 @@ from typing import Annotated
 from cgkit.algorithms.texture.normalslips import DECODE, ENCODE
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import Kind
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -45,7 +45,6 @@ from cgkit.core.steps import Work, unfold
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Constant, Expr, Trace
 from cgkit.maths import vectors as v
 
-_STYLE = NumberStyle()
 AXES = (("x", "red"), ("y", "green"), ("z", "blue"))
 
 
@@ -189,7 +188,7 @@ def _exact_note(length2: Number) -> str:
 
 
 def _vec(a: Sequence[Number]) -> str:
-    return "(" + ", ".join(_STYLE.format(x) for x in a) + ")"
+    return "(" + ", ".join(EXACT.format(x) for x in a) + ")"
 
 
 @algorithm("texture", "encode-normal", "Normal-map encoding",

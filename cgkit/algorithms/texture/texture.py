@@ -46,7 +46,7 @@ from typing import Annotated
 from cgkit.algorithms.texture.slips import TEXTURE_MAP
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import NUMBER, RESOLUTION
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -58,7 +58,6 @@ from cgkit.maths import vectors as v
 MAPPINGS = ("planar", "cylindrical", "spherical", "cube")
 MAPPING = v.choice("mapping", MAPPINGS)
 MAX_TEXTURE = 1 << 16
-_STYLE = NumberStyle()
 
 CUBE_FACES: dict[str, tuple[tuple[int, int], tuple[int, int], int]] = {
     # face: ((sign, axis) of s_c, (sign, axis) of t_c, axis of m_a) -- OpenGL's table
@@ -233,7 +232,7 @@ def map_point(point: Annotated[v.Vec, v.VEC3, Arg("the point P = X,Y,Z on the ob
 
 
 def _vec(a: Sequence[Number]) -> str:
-    return "(" + ", ".join(_STYLE.format(x) for x in a) + ")"
+    return "(" + ", ".join(EXACT.format(x) for x in a) + ")"
 
 
 UV = tuple[list[Constant], str, Number, Number]

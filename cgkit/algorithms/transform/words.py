@@ -17,11 +17,9 @@ from fractions import Fraction
 from typing import NamedTuple
 
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, parse_number
+from cgkit.core.exact import EXACT, Number, parse_number
 from cgkit.maths import matrices as mx
 from cgkit.maths.surds import Scalar, text
-
-_STYLE = NumberStyle()
 
 
 # A named tuple, not a dataclass: a plain record, built once and never changed, and a
@@ -47,7 +45,7 @@ class Derived(NamedTuple):
 
 def num(v: Scalar) -> str:
     """A scalar as symbols and prose spell it (``-4``, ``0.5``, ``-1/3``, ``√2/2``)."""
-    return _STYLE.format(v) if isinstance(v, int | Fraction | float) else text(v)
+    return EXACT.format(v) if isinstance(v, int | Fraction | float) else text(v)
 
 
 def vec(v: Sequence[Scalar]) -> str:

@@ -36,7 +36,7 @@ from fractions import Fraction
 from typing import Annotated, Any
 
 from cgkit.core.errors import ParamError
-from cgkit.core.exact import Number, NumberStyle, normalize
+from cgkit.core.exact import EXACT, Number, normalize, spell_point
 from cgkit.core.kinds import WINDOW, ExactPoint, Window
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
@@ -47,7 +47,6 @@ Point = tuple[Number, Number]
 Rect = tuple[Number, Number, Number, Number]
 Matrix = tuple[tuple[Number, Number, Number], ...]
 
-_STYLE = NumberStyle()
 
 
 @dataclass(frozen=True, slots=True)
@@ -73,15 +72,12 @@ def _n(v: Number) -> Number:
     return normalize(Fraction(v))
 
 
-def _pt(p: tuple[Number, ...]) -> str:
-    return "(" + ", ".join(_STYLE.format(c) for c in p) + ")"
-
 
 def _check(rect: Rect | None, flag: str) -> None:
     if rect is None:  # a required option left out (the CLI passes None through)
         raise ParamError(flag, WINDOW.expected, "(missing)")
     if len(rect) != 4 or not (rect[0] < rect[2] and rect[1] < rect[3]):
-        raise ParamError(flag, WINDOW.expected, ",".join(_STYLE.format(v) for v in rect))
+        raise ParamError(flag, WINDOW.expected, ",".join(EXACT.format(v) for v in rect))
 
 
 def translation(tx: Number, ty: Number) -> Matrix:
@@ -180,7 +176,7 @@ def viewport(point: WorldPoint, *, window: WorldWindow, viewport: Viewport) -> T
     image = tuple(_n(sum(Fraction(m[i][j]) * Fraction(v) for j, v in enumerate((xw, yw, 1))))
                   for i in range(3))
     assert image[:2] == (xv, yv) and image[2] == 1  # the matrix and the formulas agree
-    notes = [f"{_pt(point)} maps to {_pt((xv, yv))}.",
+    notes = [f"{spell_point(point)} maps to {spell_point((xv, yv))}.",
              "M = T(xv_min, yv_min) · S(s_x, s_y) · T(−xw_min, −yw_min), column vectors: "
              "P′ = M·P."]
     if sx != sy:
@@ -188,7 +184,7 @@ def viewport(point: WorldPoint, *, window: WorldWindow, viewport: Viewport) -> T
     if not (xwmin <= xw <= xwmax and ywmin <= yw <= ywmax):
         notes.append("The point is outside the window, so its image is outside the viewport.")
     return Trace.of(
-        f"Window {_pt(window)} to viewport {_pt(viewport)}: {_pt(point)}",
+        f"Window {spell_point(window)} to viewport {spell_point(viewport)}: {spell_point(point)}",
         {"point": point, "window": window, "viewport": viewport},
         columns=columns(ViewportStep), steps=steps,
         result={"point": (xv, yv), "sx": sx, "sy": sy, "tx": tx, "ty": ty, "matrix": m,
