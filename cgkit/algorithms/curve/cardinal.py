@@ -62,6 +62,7 @@ from cgkit.algorithms.curve.poly import (
     u_parameters,
     vpoly_eval,
 )
+from cgkit.algorithms.curve.segments import SegmentRow
 from cgkit.core.exact import EXACT, Number, normalize, spell_point
 from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
@@ -107,13 +108,9 @@ def _blending(i: int) -> dict[str, Any]:
 
 
 @dataclass(frozen=True, slots=True)
-class CardinalStep:
+class CardinalStep(SegmentRow):
     """One segment at one u: the four blending values and the point."""
 
-    k: int = column("row", r"\text{row}", aliases=("row", "#", "step"))
-    segment: int = column("k", given=True, aliases=("k", "segment", "seg"),
-                          meaning="the segment k, from P_k to P_k+1")
-    u: Number = column("u", given=True, meaning="the local parameter u of the row")
     c0: Number = column(**_blending(0))
     c1: Number = column(**_blending(1))
     c2: Number = column(**_blending(2))

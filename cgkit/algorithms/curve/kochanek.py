@@ -55,6 +55,7 @@ from cgkit.algorithms.curve.poly import (
     u_parameters,
     vpoly_eval,
 )
+from cgkit.algorithms.curve.segments import SegmentRow
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.exact import EXACT, Number, normalize
 from cgkit.core.kinds import Real
@@ -72,13 +73,9 @@ def _h(i: int) -> dict[str, Any]:
 
 
 @dataclass(frozen=True, slots=True)
-class KochanekStep:
+class KochanekStep(SegmentRow):
     """One segment at one u: the Hermite blending values and the point."""
 
-    k: int = column("row", r"\text{row}", aliases=("row", "#", "step"))
-    segment: int = column("k", given=True, aliases=("k", "segment", "seg"),
-                          meaning="the segment k, from P_k to P_k+1")
-    u: Number = column("u", given=True, meaning="the local parameter u of the row")
     h0: Number = column(**_h(0))
     h1: Number = column(**_h(1))
     h2: Number = column(**_h(2))
