@@ -56,6 +56,7 @@ from cgkit.algorithms.curve.bernstein import (
 )
 from cgkit.algorithms.curve.poly import (
     Control,
+    Ts,
     Vec,
     blend_axis,
     control_points,
@@ -66,7 +67,7 @@ from cgkit.algorithms.curve.poly import (
 from cgkit.algorithms.curve.slips import BEZIER, DECASTELJAU
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize, spell_number, spell_point
-from cgkit.core.kinds import Numbers, Real
+from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
@@ -136,7 +137,7 @@ def _parameters(ts: Sequence[Number] | None) -> tuple[Number, ...]:
            example="0,0 1,2 3,2 4,0 --t 0 1/4 1/2 3/4 1", step=bezier_step,
            pictures=FIGURE | ANIMATED, slips=BEZIER)
 def bezier(points: Control, *,
-           t: Annotated[Numbers, Arg("parameters t from 0 to 1 (one row each)")],
+           t: Ts,
            max_steps: int = DEFAULT_MAX_STEPS) -> Trace:
     """Points of a Bézier curve from the Bernstein blending functions.
 

@@ -48,8 +48,10 @@ from cgkit.algorithms.curve.coxdeboor import (
     recursion_note,
 )
 from cgkit.algorithms.curve.knots import (
-    KNOTS,
-    Knots,
+    At,
+    Degree,
+    KnotVector,
+    Order,
     Spec,
     interval,
     knot_table,
@@ -74,7 +76,6 @@ from cgkit.algorithms.curve.poly import (
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize, spell_number
-from cgkit.core.kinds import Real
 from cgkit.core.params import Arg
 from cgkit.core.registry import FIGURE, algorithm
 from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Constant, Expr, Table, Trace, check_length
@@ -89,14 +90,12 @@ from cgkit.core.trace import DEFAULT_MAX_STEPS, Column, Constant, Expr, Table, T
            switches=(BSPLINE_D, BSPLINE_KNOTS), step=coxdeboor_step,
            pictures=FIGURE)
 def bspline(points: Control, *,
-            order: Annotated[Spec, Arg("the order K (degree + 1), as Hearn & Baker's d")] = None,
-            degree: Annotated[Spec, Arg("the degree P (order − 1), as SciPy's k")] = None,
+            order: Order = None,
+            degree: Degree = None,
             d: Annotated[Spec, Arg("the older spelling: the order, or the degree under "
                                    "--bspline-d degree", hidden=True)] = None,
-            knots: Annotated[Knots, KNOTS,
-                             Arg("uniform, open-uniform or the knot values 'U0,U1,...'")]
-            = "open-uniform",
-            u: Annotated[Real, Arg("the parameter u")],
+            knots: KnotVector = "open-uniform",
+            u: At,
             convention: Convention = HB, max_steps: int = DEFAULT_MAX_STEPS) -> Trace:
     """The Cox–de Boor table of every N_{i,k}(u), the point P(u) and the curve's pieces.
 

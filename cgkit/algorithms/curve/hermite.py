@@ -42,6 +42,7 @@ from typing import Annotated, Any, NamedTuple
 from cgkit.algorithms.curve.poly import (
     HERMITE_BASIS,
     Poly,
+    Ts,
     Vec,
     blend,
     blend_axis,
@@ -55,7 +56,7 @@ from cgkit.algorithms.curve.poly import (
 from cgkit.algorithms.curve.slips import HERMITE
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import EXACT, Number, normalize, spell_point
-from cgkit.core.kinds import ExactPoint, Numbers
+from cgkit.core.kinds import ExactPoint
 from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
@@ -150,7 +151,7 @@ def hermite(p0: Annotated[ExactPoint, Arg("the start point P(0)")],
             p1: Annotated[ExactPoint, Arg("the end point P(1)")],
             t0: Annotated[ExactPoint, Arg("the tangent vector P′(0)")],
             t1: Annotated[ExactPoint, Arg("the tangent vector P′(1)")], *,
-            t: Annotated[Numbers, Arg("parameters t from 0 to 1 (one row each)")],
+            t: Ts,
             max_steps: int = DEFAULT_MAX_STEPS) -> Trace:
     """Points of the Hermite cubic with end points P₀, P₁ and tangents T₀, T₁.
 

@@ -36,7 +36,8 @@ from cgkit.algorithms.curve.conventions import order as order_of
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, NumberStyle, normalize, parse_number, spell_number
-from cgkit.core.kinds import POSITIVE, Kind
+from cgkit.core.kinds import POSITIVE, Kind, Real
+from cgkit.core.params import Arg
 from cgkit.core.trace import Column, Table
 
 _FRACTIONS = NumberStyle("fractions")
@@ -72,6 +73,18 @@ KNOTS = Kind("knots", "uniform|open-uniform|'U0,U1,...'",
 # them without importing (and declaring) the B-spline command.
 Spec = Annotated[int | None, POSITIVE]
 """``--order``, ``--degree`` or ``--d``: a positive integer, or not given."""
+
+Order = Annotated[Spec, Arg("the order K (degree + 1), as Hearn & Baker's d")]
+"""``--order`` of the B-spline and NURBS commands."""
+
+Degree = Annotated[Spec, Arg("the degree P (order − 1), as SciPy's k")]
+"""``--degree`` of the B-spline and NURBS commands (give it or ``--order``)."""
+
+KnotVector = Annotated[Knots, KNOTS, Arg("uniform, open-uniform or the knot values 'U0,U1,...'")]
+"""``--knots`` of the B-spline and NURBS commands."""
+
+At = Annotated[Real, Arg("the parameter u")]
+"""``--u``: the one parameter the B-spline and NURBS tables are worked at."""
 
 
 def order_given(n: int, conv: Convention, given: dict[str, int]) -> int:

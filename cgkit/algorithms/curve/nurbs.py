@@ -42,15 +42,16 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Annotated, NamedTuple
+from typing import NamedTuple
 
 from cgkit.algorithms.curve.constraints import RATIONAL
 from cgkit.algorithms.curve.conventions import BSPLINE_D, BSPLINE_KNOTS
 from cgkit.algorithms.curve.coxdeboor import Basis, basis_polynomials, basis_rows, headings
 from cgkit.algorithms.curve.knots import (
-    KNOTS,
-    Knots,
-    Spec,
+    At,
+    Degree,
+    KnotVector,
+    Order,
     interval,
     knot_table,
     knot_vector,
@@ -60,6 +61,7 @@ from cgkit.algorithms.curve.poly import (
     Control,
     Poly,
     Vec,
+    Weights,
     control_points,
     horner,
     padd,
@@ -71,8 +73,6 @@ from cgkit.algorithms.curve.poly import shapes as curve_shapes
 from cgkit.core.conventions import HB, Convention
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import Number, normalize, spell_number, spell_point
-from cgkit.core.kinds import Numbers, Real
-from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
@@ -145,13 +145,11 @@ def _total(values: Sequence[Number]) -> Number:
            switches=(BSPLINE_D, BSPLINE_KNOTS), step=nurbs_step, pictures=FIGURE,
            constraints=RATIONAL)
 def nurbs(points: Control, *,
-          weights: Annotated[Numbers, Arg("the weights w0 w1 ... wn, one per point")],
-          order: Annotated[Spec, Arg("the order K (degree + 1), as Hearn & Baker's d")] = None,
-          degree: Annotated[Spec, Arg("the degree P (order − 1), as SciPy's k")] = None,
-          knots: Annotated[Knots, KNOTS,
-                           Arg("uniform, open-uniform or the knot values 'U0,U1,...'")]
-          = "open-uniform",
-          u: Annotated[Real, Arg("the parameter u")],
+          weights: Weights,
+          order: Order = None,
+          degree: Degree = None,
+          knots: KnotVector = "open-uniform",
+          u: At,
           convention: Convention = HB, max_steps: int = DEFAULT_MAX_STEPS) -> Trace:
     """The rational basis R_{i,d}(u) and the point P(u) of a NURBS curve.
 

@@ -55,6 +55,12 @@ Params = Annotated[Numbers, Arg("parameters u from 0 to 1, each worked out on ev
                                 ("--at",))]
 """The parameters of the cardinal and Kochanek–Bartels commands (``--at`` the older spelling)."""
 
+Ts = Annotated[Numbers, Arg("parameters t from 0 to 1 (one row each)")]
+"""The parameters of the Bézier, rational Bézier and Hermite commands: a row each."""
+
+Weights = Annotated[Numbers, Arg("the weights w0 w1 ... wn, one per point")]
+"""The weights of the rational Bézier and NURBS commands."""
+
 HERMITE_BASIS: tuple[Poly, ...] = ((1, 0, -3, 2), (0, 0, 3, -2), (0, 1, -2, 1), (0, 0, -1, 1))
 """The Hermite blending functions H₀ … H₃ as coefficients of 1, t, t², t³ (here, not in
 hermite.py, as Kochanek–Bartels blends with them too)."""

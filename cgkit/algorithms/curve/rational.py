@@ -38,13 +38,15 @@ import functools
 from collections.abc import Sequence
 from dataclasses import make_dataclass
 from fractions import Fraction
-from typing import Annotated, Any, NamedTuple
+from typing import Any, NamedTuple
 
 from cgkit.algorithms.curve.bernstein import SUB, bernstein, bernstein_table
 from cgkit.algorithms.curve.constraints import RATIONAL
 from cgkit.algorithms.curve.poly import (
     Control,
+    Ts,
     Vec,
+    Weights,
     control_points,
     parameter,
     shapes,
@@ -53,8 +55,6 @@ from cgkit.algorithms.curve.poly import (
 )
 from cgkit.core.errors import ParamError
 from cgkit.core.exact import EXACT, Number, normalize, spell_point
-from cgkit.core.kinds import Numbers
-from cgkit.core.params import Arg
 from cgkit.core.records import column, columns
 from cgkit.core.registry import ANIMATED, FIGURE, algorithm
 from cgkit.core.steps import Work, unfold
@@ -160,8 +160,8 @@ def curve_points(pts: Sequence[Vec], ws: Sequence[Number], pieces: int) -> list[
            example="1,0 1,1 0,1 --weights 1 1 2 --t 0 1/3 1/2 1", step=rational_step,
            pictures=FIGURE | ANIMATED, constraints=RATIONAL)
 def rational_bezier(points: Control, *,
-                    weights: Annotated[Numbers, Arg("the weights w0 w1 ... wn, one per point")],
-                    t: Annotated[Numbers, Arg("parameters t from 0 to 1 (one row each)")],
+                    weights: Weights,
+                    t: Ts,
                     max_steps: int = DEFAULT_MAX_STEPS) -> Trace:
     """Points of a rational Bézier curve: numerator over denominator at each t.
 
